@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.22)
+project(slamsph VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SLAMSPH_NATIVE "Tune for the build machine (-march=native)" ON)
+option(SLAMSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SLAMSPH_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(GSL REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(toml11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+if(SLAMSPH_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Warnings for the project's own targets only.
+add_library(slamsph_warnings INTERFACE)
+target_compile_options(slamsph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion)
+add_library(slamsph_tuning INTERFACE)
+if(SLAMSPH_NATIVE)
+  target_compile_options(slamsph_tuning INTERFACE -march=native)
+endif()
+if(SLAMSPH_SANITIZE)
+  target_compile_options(slamsph_tuning INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(slamsph_tuning INTERFACE -fsanitize=address,undefined)
+endif()
+
+# The code version recorded in every run file.
+execute_process(COMMAND git describe --always --dirty --tags
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE SLAMSPH_GIT_VERSION
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SLAMSPH_GIT_VERSION)
+  set(SLAMSPH_GIT_VERSION "unknown")
+endif()
+set(SLAMSPH_CODE_VERSION "${PROJECT_VERSION}+${SLAMSPH_GIT_VERSION}")
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(solver)
+if(EXISTS ${CMAKE_SOURCE_DIR}/verification/CMakeLists.txt)
+  add_subdirectory(verification)
+endif()
+add_subdirectory(app)
+add_subdirectory(tests)
+if(SLAMSPH_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,6 @@
+add_executable(slamsph slamsph_main.cpp)
+target_link_libraries(slamsph PRIVATE slamsph_solver slamsph_warnings CLI11::CLI11 fmt::fmt)
+if(TARGET slamsph_verification)
+  target_link_libraries(slamsph PRIVATE slamsph_verification)
+  target_compile_definitions(slamsph PRIVATE SLAMSPH_HAVE_VERIFICATION=1)
+endif()

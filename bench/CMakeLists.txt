@@ -1,0 +1,2 @@
+add_executable(bench_scheme bench_scheme.cpp)
+target_link_libraries(bench_scheme PRIVATE slamsph_solver slamsph_warnings benchmark::benchmark)

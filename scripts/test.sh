@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# The README's test command: install, build, and pass every default test with ctest.
+# Extra arguments go to ctest (for example: -L verification).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+ctest --preset release -j "$(nproc)" "$@"

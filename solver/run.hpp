@@ -1,0 +1,34 @@
+#pragma once
+// Runs a scene to its end time (or to a named failure) and writes its HDF5 run file.
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+#include "solver/scene.hpp"
+
+namespace slamsph {
+
+struct RunOptions {
+  std::string out_dir;       // overrides the scene's output.directory when not empty
+  int threads = 0;           // overrides run.threads when > 0
+  std::ostream* progress = nullptr;  // progress lines go here (stderr in the CLI); null = silent
+};
+
+struct RunResult {
+  bool completed = false;    // reached end_time healthy
+  std::string run_file, xdmf_file;
+  std::string failure;       // Failure name, "none" when completed
+  std::string diagnosis;
+  double wall_seconds = 0.0;
+  double simulated_time = 0.0;
+  std::int64_t steps = 0;
+  std::size_t particles = 0;
+  int threads = 1;
+  double particle_steps_per_second = 0.0;
+};
+
+// Throws RunFileError when the run file cannot be written; every other problem of the run ends it
+// with completed = false and the run file marked "failed".
+RunResult run_scene(const Scene& scene, const RunOptions& options);
+
+}  // namespace slamsph

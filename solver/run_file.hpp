@@ -1,0 +1,90 @@
+#pragma once
+// The HDF5 run file of one run, and its XDMF description for ParaView.
+//
+// Layout (documented in README.md):
+//   /                       attributes: code_version, scene_name, case_file, case_text,
+//                           resolved_options, overrides, start_time (ISO 8601 UTC), wall_time_s,
+//                           threads, status ("running" | "completed" | "failed"), diagnosis,
+//                           plus any further attributes the caller sets
+//   /series/<column>        1-D float64 datasets, one per time-series column, all the same length
+//   /snapshots/<NNNNNN>/    one group per particle snapshot, attribute "time";
+//                           datasets x, y, vx, vy, p, rho (float64), phase, free_surface (uint8),
+//                           id (uint32), each of length n
+//   <run>.xmf               beside the .h5 file: an XDMF temporal collection of the snapshots
+//                           (Polyvertex topology, XY geometry from x and y, the rest as nodal
+//                           attributes), rewritten after every snapshot so a partial run opens too.
+// The file is flushed after each snapshot and on each status change, so a run that stops early
+// leaves a readable file that says so.
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace slamsph {
+
+class RunFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Non-owning view of one particle snapshot.
+struct SnapshotView {
+  double time = 0.0;
+  std::size_t n = 0;
+  const double* x = nullptr;
+  const double* y = nullptr;
+  const double* vx = nullptr;
+  const double* vy = nullptr;
+  const double* p = nullptr;
+  const double* rho = nullptr;
+  const std::uint8_t* phase = nullptr;
+  const std::uint8_t* free_surface = nullptr;  // may be null: written as zeros
+  const std::uint32_t* id = nullptr;
+};
+
+class RunFile {
+ public:
+  // Creates (truncates) the file at `path`; the directory must exist. Throws RunFileError.
+  explicit RunFile(const std::string& path);
+  ~RunFile();
+  RunFile(const RunFile&) = delete;
+  RunFile& operator=(const RunFile&) = delete;
+
+  const std::string& path() const;
+  const std::string& xdmf_path() const;
+
+  void set_attribute(const std::string& name, const std::string& value);
+  void set_attribute(const std::string& name, double value);
+  void set_attribute(const std::string& name, std::int64_t value);
+
+  // Declares the time-series columns once, before the first row.
+  void define_series(const std::vector<std::string>& columns);
+  // Appends one row (one value per declared column); rows are buffered and written in chunks.
+  void append_series(const std::vector<double>& row);
+  void flush_series();
+
+  void write_snapshot(const SnapshotView& snapshot);
+
+  // Sets the "status" (and "diagnosis") attributes, flushes everything to disk.
+  void set_status(const std::string& status, const std::string& diagnosis = "");
+  void flush();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Reading back, for tests and for the verification layer.
+struct RunFileReader {
+  static std::string string_attribute(const std::string& path, const std::string& name);
+  static double double_attribute(const std::string& path, const std::string& name);
+  static std::vector<double> series(const std::string& path, const std::string& column);
+  static std::vector<std::string> snapshot_groups(const std::string& path);
+  static std::vector<double> snapshot_dataset(const std::string& path, const std::string& group,
+                                              const std::string& name);
+  // The "time" attribute of one snapshot group (a name from snapshot_groups()).
+  static double snapshot_time(const std::string& path, const std::string& group);
+};
+
+}  // namespace slamsph

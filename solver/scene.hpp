@@ -1,0 +1,118 @@
+#pragma once
+// A Scene is the problem statement of one run, as read from a TOML case file: geometry, fluid,
+// scheme options, gravity, probes, run control and output. It names what the run needs; the
+// simulation allocates and computes only that.
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "solver/kernel.hpp"
+
+namespace slamsph {
+
+// Bad input in a case file or an override: carries the file, the key and what was expected, so the
+// CLI can print one line and exit non-zero before anything is written.
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(std::string file, std::string key, const std::string& message)
+      : std::runtime_error(format(file, key, message)), file_(std::move(file)), key_(std::move(key)) {}
+  const std::string& file() const { return file_; }
+  const std::string& key() const { return key_; }
+
+ private:
+  static std::string format(const std::string& file, const std::string& key, const std::string& msg) {
+    std::string s = file;
+    if (!key.empty()) s += ": " + key;
+    return s + ": " + msg;
+  }
+  std::string file_, key_;
+};
+
+enum class SceneKind { Tank };
+
+// Rectangular tank with its inner bottom-left corner at the origin; y points up.
+struct TankGeometry {
+  double width = 2.8;        // inner width L [m]
+  double height = 1.62;      // inner height D [m]
+  double water_depth = 1.0;  // still-water depth H [m]
+  int wall_layers = 4;       // layers of fixed particles at dx spacing (support 3h = 4 dx)
+};
+
+struct FluidProperties {
+  double rho0 = 1000.0;   // reference density [kg/m^3]
+  double c0 = 0.0;        // numerical speed of sound [m/s]; 0 = 10 * sqrt(2 g H)
+  double gamma = 7.0;     // Tait exponent
+  double viscosity = 1e-6;  // kinematic viscosity nu [m^2/s]
+};
+
+struct SchemeOptions {
+  KernelType kernel = KernelType::Quintic;
+  double h_over_dx = 0.0;  // 0 = the kernel's default (quintic 1.33)
+  bool gradient_correction = true;      // (3.37-3.38)
+  int density_filter_interval = 1;      // (3.39) every N steps; 0 = off
+  bool free_surface_correction = true;  // (3.40)
+  double free_surface_threshold = 0.65;  // fraction of the largest neighbour count
+  double free_surface_epsilon = 0.05;    // epsilon of (3.40), thesis range 0.05-0.10
+  bool shifting = true;                  // (3.41-3.43)
+  double shifting_coefficient = 1.0;     // scales (3.41); 1 is the thesis' form
+  bool viscosity = true;                 // viscous term of (3.35) with (3.36)
+  double cfl = 0.1;                      // acoustic CFL of (3.45)
+};
+
+struct Probe {
+  std::string name;
+  double x = 0.0, y = 0.0;
+};
+
+struct RunControl {
+  double end_time = 1.0;  // simulated seconds
+  int threads = 0;        // 0 = OpenMP default
+};
+
+// Limits that end a run with a named diagnosis instead of letting it run on.
+struct HealthLimits {
+  double max_density_deviation = 0.3;  // stop when max |rho/rho0 - 1| exceeds this
+  double dt_floor_fraction = 1e-3;     // stop when dt < fraction * initial dt
+  double domain_margin = 0.5;          // [m] beyond the tank's outer wall a particle has escaped
+};
+
+struct OutputOptions {
+  std::string directory = "runs";  // run files go to directory/<scene name>.h5
+  double snapshot_interval = 0.1;  // [s] of simulated time between particle snapshots; 0 = none
+  int series_every = 10;           // record a time-series row every N steps
+  int progress_every = 200;        // progress line on stderr every N steps
+};
+
+struct Scene {
+  std::string name = "scene";
+  SceneKind kind = SceneKind::Tank;
+  std::string source_path;  // the case file
+  std::string source_text;  // its full text, copied into the run file
+  std::vector<std::string> overrides;  // the --set arguments, in order
+
+  double dx = 0.02;           // initial particle spacing [m]
+  double gravity = -9.81;     // vertical body acceleration [m/s^2]
+  TankGeometry tank;
+  FluidProperties fluid;
+  SchemeOptions scheme;
+  RunControl run;
+  HealthLimits health;
+  OutputOptions output;
+  std::vector<Probe> probes;
+
+  double smoothing_length() const;  // h = h_over_dx * dx
+  double sound_speed() const;       // c0, resolved from the default rule when 0
+  // Every option after defaults and overrides, as "key = value" lines in TOML syntax, in a fixed
+  // order; this is what the run file records as the resolved options.
+  std::string resolved_options() const;
+};
+
+// Reads a case file and applies "key=value" overrides (dotted keys, TOML values). Throws SceneError
+// for a missing file, a syntax error, an unknown key, a wrong type or an out-of-range value.
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+// The same from text already in memory; `path` names it in messages.
+Scene parse_scene(const std::string& text, const std::string& path,
+                  const std::vector<std::string>& overrides = {});
+
+}  // namespace slamsph

@@ -1,0 +1,147 @@
+#include "solver/scheme.hpp"
+
+#include <algorithm>
+#include <tuple>
+
+#include "solver/pair_loops.hpp"
+#include "solver/terms/continuity.hpp"
+#include "solver/terms/density_filter.hpp"
+#include "solver/terms/free_surface.hpp"
+#include "solver/terms/gradient_correction.hpp"
+#include "solver/terms/momentum.hpp"
+#include "solver/terms/number_density.hpp"
+#include "solver/terms/particle_shifting.hpp"
+
+namespace slamsph {
+
+namespace {
+
+// A term list with the optional terms dropped at compile time.
+template <bool Filter, bool Average, bool Shift>
+struct KernelSumTerms {
+  template <class K>
+  static void run(const K& kernel, const CellGrid& grid, Particles& P, const SchemeParams& s) {
+    if constexpr (Shift) {
+      static_assert(Average, "shifting reads delta u");
+      if constexpr (Filter)
+        kernel_sum_pass<K, SchemeParams, NumberDensity, DensityFilter, VelocityAverage,
+                        ParticleShifting>(kernel, grid, P, s);
+      else
+        kernel_sum_pass<K, SchemeParams, NumberDensity, VelocityAverage, ParticleShifting>(
+            kernel, grid, P, s);
+    } else if constexpr (Average) {
+      if constexpr (Filter)
+        kernel_sum_pass<K, SchemeParams, NumberDensity, DensityFilter, VelocityAverage>(kernel, grid,
+                                                                                        P, s);
+      else
+        kernel_sum_pass<K, SchemeParams, NumberDensity, VelocityAverage>(kernel, grid, P, s);
+    } else {
+      if constexpr (Filter)
+        kernel_sum_pass<K, SchemeParams, NumberDensity, DensityFilter>(kernel, grid, P, s);
+      else
+        kernel_sum_pass<K, SchemeParams, NumberDensity>(kernel, grid, P, s);
+    }
+  }
+};
+
+template <class K, bool Average, bool Shift>
+void sums_variant(const Scheme& scheme, Particles& P, const CellGrid& grid, bool filter_now) {
+  const K kernel(scheme.config().h);
+  if (filter_now)
+    KernelSumTerms<true, Average, Shift>::run(kernel, grid, P, scheme.config().params);
+  else
+    KernelSumTerms<false, Average, Shift>::run(kernel, grid, P, scheme.config().params);
+}
+
+template <class K>
+void correction_variant(const Scheme& scheme, Particles& P, const CellGrid& grid) {
+  GradientPass<false, K, SchemeParams, std::tuple<GradientCorrection>,
+               std::tuple<GradientCorrection>>::run(K(scheme.config().h), grid, P,
+                                                    scheme.config().params);
+}
+
+template <class K, bool Corrected, bool Viscous>
+void forces_variant(const Scheme& scheme, Particles& P, const CellGrid& grid) {
+  // Walls are fixed: only their density evolves (3.34); their velocity stays zero (no slip).
+  GradientPass<Corrected, K, SchemeParams, std::tuple<Continuity, Momentum<Viscous>>,
+               std::tuple<Continuity>>::run(K(scheme.config().h), grid, P, scheme.config().params);
+}
+
+}  // namespace
+
+Scheme::Scheme(const SchemeConfig& config, const TaitEquationOfState& eos)
+    : config_(config), eos_(eos), support_(support_factor(config.kernel) * config.h) {
+  const bool average = config.free_surface || config.shifting;
+  with_kernel(config.kernel, config.h, [&](auto kernel) {
+    using K = decltype(kernel);
+    if (config.shifting)
+      sums_ = &sums_variant<K, true, true>;
+    else if (average)
+      sums_ = &sums_variant<K, true, false>;
+    else
+      sums_ = &sums_variant<K, false, false>;
+    correction_ = &correction_variant<K>;
+    if (config.gradient_correction)
+      forces_ = config.viscosity ? &forces_variant<K, true, true> : &forces_variant<K, true, false>;
+    else
+      forces_ = config.viscosity ? &forces_variant<K, false, true> : &forces_variant<K, false, false>;
+    return 0;
+  });
+}
+
+FieldSet Scheme::fields() const {
+  FieldSet f;
+  f.gradient_correction = config_.gradient_correction;
+  f.density_filter = config_.density_filter;
+  f.free_surface = config_.free_surface;
+  f.shifting = config_.shifting;
+  return f;
+}
+
+void Scheme::kernel_sums(Particles& P, const CellGrid& grid, bool filter_now) const {
+  sums_(*this, P, grid, filter_now && config_.density_filter);
+  if (filter_now && config_.density_filter) P.rho.swap(P.rho_filtered);
+}
+
+void Scheme::pressure(Particles& P) const {
+  const auto n = static_cast<std::int64_t>(P.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double p = eos_.pressure(P.rho[i]);
+    P.p[i] = p;
+    P.p_over_psi2[i] = p / (P.psi[i] * P.psi[i]);
+  }
+}
+
+void Scheme::gradient_correction(Particles& P, const CellGrid& grid) const {
+  if (config_.gradient_correction) correction_(*this, P, grid);
+}
+
+void Scheme::forces(Particles& P, const CellGrid& grid) const { forces_(*this, P, grid); }
+
+EvaluationSummary Scheme::evaluate(Particles& P, const CellGrid& grid, bool filter_now) const {
+  EvaluationSummary summary;
+  kernel_sums(P, grid, filter_now);
+  if (config_.free_surface)
+    summary.free_surface_particles = detect_free_surface(P, config_.free_surface_threshold);
+  pressure(P);
+  gradient_correction(P, grid);
+  forces(P, grid);
+  return summary;
+}
+
+std::size_t detect_free_surface(Particles& P, double threshold) {
+  std::uint16_t max_count = 0;
+  for (std::uint16_t c : P.neighbours) max_count = std::max(max_count, c);
+  const double limit = threshold * max_count;
+  std::size_t n_surface = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const bool surface =
+        P.phase[i] == static_cast<std::uint8_t>(Phase::Fluid) && P.neighbours[i] < limit;
+    P.free_surface[i] = surface ? 1 : 0;
+    n_surface += surface;
+  }
+  return n_surface;
+}
+
+}  // namespace slamsph

@@ -1,0 +1,61 @@
+#pragma once
+// The thesis scheme as a set of passes over the particles, with the runtime options mapped once,
+// at construction, onto one compiled variant: the pair loops of a run hold only its active terms.
+#include <cstddef>
+
+#include "solver/cell_grid.hpp"
+#include "solver/equation_of_state.hpp"
+#include "solver/kernel.hpp"
+#include "solver/particles.hpp"
+#include "solver/terms/scheme_params.hpp"
+
+namespace slamsph {
+
+struct SchemeConfig {
+  KernelType kernel = KernelType::Quintic;
+  double h = 0.0266;
+  bool gradient_correction = true;
+  bool density_filter = true;  // whether the filter ever runs (its interval is the caller's)
+  bool free_surface = true;    // detection + (3.40)
+  double free_surface_threshold = 0.65;
+  bool shifting = true;
+  bool viscosity = true;
+  SchemeParams params;
+};
+
+// What one evaluation found, for the time step and the diagnostics.
+struct EvaluationSummary {
+  std::size_t free_surface_particles = 0;
+};
+
+class Scheme {
+ public:
+  Scheme(const SchemeConfig& config, const TaitEquationOfState& eos);
+  const SchemeConfig& config() const { return config_; }
+  const TaitEquationOfState& eos() const { return eos_; }
+  double support() const { return support_; }
+  // The fields the particles must carry for this scheme.
+  FieldSet fields() const;
+
+  // One evaluation of the right-hand side at the particles' current state: number density and
+  // kernel sums, the density filter (when `filter_now`, replacing rho in place), free-surface
+  // detection, pressure (3.33), gradient correction, then continuity and momentum rates.
+  EvaluationSummary evaluate(Particles& P, const CellGrid& grid, bool filter_now) const;
+
+  // The variant's parts, also callable alone (tests, benchmarks).
+  void kernel_sums(Particles& P, const CellGrid& grid, bool filter_now) const;
+  void pressure(Particles& P) const;  // p and p / psi^2 from rho and psi
+  void gradient_correction(Particles& P, const CellGrid& grid) const;
+  void forces(Particles& P, const CellGrid& grid) const;  // (3.34) and (3.35)
+
+ private:
+  using SumFn = void (*)(const Scheme&, Particles&, const CellGrid&, bool);
+  using PassFn = void (*)(const Scheme&, Particles&, const CellGrid&);
+  SchemeConfig config_;
+  TaitEquationOfState eos_;
+  double support_;
+  SumFn sums_ = nullptr;
+  PassFn correction_ = nullptr, forces_ = nullptr;
+};
+
+}  // namespace slamsph

@@ -1,0 +1,228 @@
+#include "solver/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <utility>
+
+#include "solver/tank_geometry.hpp"
+
+namespace slamsph {
+
+namespace {
+constexpr auto kFluid = static_cast<std::uint8_t>(Phase::Fluid);
+
+SchemeConfig scheme_config(const Scene& s) {
+  SchemeConfig c;
+  c.kernel = s.scheme.kernel;
+  c.h = s.smoothing_length();
+  c.gradient_correction = s.scheme.gradient_correction;
+  c.density_filter = s.scheme.density_filter_interval > 0;
+  c.free_surface = s.scheme.free_surface_correction;
+  c.free_surface_threshold = s.scheme.free_surface_threshold;
+  c.shifting = s.scheme.shifting;
+  c.viscosity = s.scheme.viscosity && s.fluid.viscosity > 0.0;
+  c.params.viscous_factor = 8.0 * s.fluid.viscosity;  // K = 2 (n + 2), n = 2
+  c.params.gravity = s.gravity;
+  c.params.shifting_coefficient = s.scheme.shifting_coefficient;
+  return c;
+}
+
+std::string where(const Particles& P, std::size_t i) {
+  std::ostringstream o;
+  o.precision(4);
+  o << "particle " << P.id[i] << " at (" << P.x[i] << ", " << P.y[i] << ")";
+  return o.str();
+}
+}  // namespace
+
+std::string to_string(Failure f) {
+  switch (f) {
+    case Failure::None: return "none";
+    case Failure::NotFinite: return "not_finite";
+    case Failure::DensityOutOfBounds: return "density_out_of_bounds";
+    case Failure::ParticleEscaped: return "particle_escaped";
+    case Failure::TimeStepCollapse: return "time_step_collapse";
+  }
+  return "unknown";
+}
+
+namespace {
+Particles tank_particles(const Scene& scene) {
+  Particles P;
+  build_tank(scene, TaitEquationOfState(scene.fluid.rho0, scene.sound_speed(), scene.fluid.gamma), P);
+  return P;
+}
+}  // namespace
+
+Simulation::Simulation(const Scene& scene)
+    : Simulation(scene, tank_particles(scene), tank_domain(scene)) {}
+
+Simulation::Simulation(const Scene& scene, Particles initial, const Box& domain)
+    : scene_(scene),
+      h_(scene.smoothing_length()),
+      eos_(scene.fluid.rho0, scene.sound_speed(), scene.fluid.gamma),
+      scheme_(scheme_config(scene), eos_),
+      P_(std::move(initial)),
+      domain_(domain) {
+  P_.allocate_scratch(scheme_.fields());
+  grid_ = CellGrid(domain_, scheme_.support());
+  grid_.sort(P_);
+  corrections_.free_surface_epsilon =
+      scene_.scheme.free_surface_correction ? scene_.scheme.free_surface_epsilon : 0.0;
+  corrections_.shifting = scene_.scheme.shifting;
+  // Rates at t = 0, so that the first step and its dt see the initial state.
+  scheme_.evaluate(P_, grid_, false);
+  initial_dt_ = stable_dt();
+}
+
+double Simulation::stable_dt() const {
+  double umax = 0.0, amax = 0.0;
+  const auto n = static_cast<std::int64_t>(P_.size());
+#pragma omp parallel for reduction(max : umax, amax) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (P_.phase[i] != kFluid) continue;
+    umax = std::max(umax, std::hypot(P_.vx[i], P_.vy[i]));
+    amax = std::max(amax, std::hypot(P_.ax[i], P_.ay[i]));
+  }
+  // (3.45): dt = CFL h / (c0 + max |u|).
+  double dt = scene_.scheme.cfl * h_ / (eos_.c0 + umax);
+  if (scene_.scheme.viscosity && scene_.fluid.viscosity > 0.0)
+    dt = std::min(dt, 0.125 * h_ * h_ / scene_.fluid.viscosity);
+  if (amax > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h_ / amax));
+  return dt;
+}
+
+Health Simulation::step() {
+  // The rates at t^n: from the constructor on the first step, from a fresh evaluation after the
+  // re-sort on later ones (the corrector leaves the particles at t^{n+1} without rates).
+  const bool filter_now = scene_.scheme.density_filter_interval > 0 &&
+                          (steps_ + 1) % scene_.scheme.density_filter_interval == 0;
+  if (steps_ > 0) {
+    grid_.sort(P_);
+    scheme_.evaluate(P_, grid_, filter_now);
+  }
+  const double dt = stable_dt();
+  store_step_start(P_);
+  predictor_half_step(P_, dt, corrections_);
+  scheme_.evaluate(P_, grid_, filter_now);
+  corrector_full_step(P_, dt, corrections_);
+  time_ += dt;
+  last_dt_ = dt;
+  ++steps_;
+  return check_health(dt);
+}
+
+Diagnostics Simulation::diagnostics() const {
+  Diagnostics d;
+  double ke = 0.0, mass = 0.0, dev = 0.0, umax = 0.0;
+  std::size_t surface = 0;
+  int bad = 0;
+  const auto n = static_cast<std::int64_t>(P_.size());
+  const double rho0 = scene_.fluid.rho0;
+  const bool has_fs = !P_.free_surface.empty();
+#pragma omp parallel for reduction(+ : ke, mass, surface, bad) reduction(max : dev, umax) \
+    schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (!(std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]) && std::isfinite(P_.vx[i]) &&
+          std::isfinite(P_.vy[i]) && std::isfinite(P_.rho[i]))) {
+      ++bad;
+      continue;
+    }
+    dev = std::max(dev, std::abs(P_.rho[i] / rho0 - 1.0));
+    if (P_.phase[i] != kFluid) continue;
+    const double m = P_.rho[i] * P_.volume[i];
+    const double u2 = P_.vx[i] * P_.vx[i] + P_.vy[i] * P_.vy[i];
+    ke += 0.5 * m * u2;
+    mass += m;
+    umax = std::max(umax, std::sqrt(u2));
+    if (has_fs) surface += P_.free_surface[i];
+  }
+  d.kinetic_energy = ke;
+  d.fluid_mass = mass;
+  d.max_density_deviation = dev;
+  d.max_speed = umax;
+  d.free_surface_particles = surface;
+  d.finite = bad == 0;
+  return d;
+}
+
+Health Simulation::check_health(double dt) const {
+  Health h;
+  auto fail = [&](Failure f, const std::string& what) {
+    std::ostringstream o;
+    o << to_string(f) << ": " << what << " at t = " << time_ << " s, step " << steps_;
+    h.failure = f;
+    h.diagnosis = o.str();
+  };
+  const double rho0 = scene_.fluid.rho0, limit = scene_.health.max_density_deviation;
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (!(std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]) && std::isfinite(P_.vx[i]) &&
+          std::isfinite(P_.vy[i]) && std::isfinite(P_.rho[i]))) {
+      fail(Failure::NotFinite, "NaN or Inf in the state of particle " + std::to_string(P_.id[i]));
+      return h;
+    }
+  }
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    const double dev = std::abs(P_.rho[i] / rho0 - 1.0);
+    if (dev > limit) {
+      std::ostringstream o;
+      o << "|rho/rho0 - 1| = " << dev << " > " << limit << " on " << where(P_, i);
+      fail(Failure::DensityOutOfBounds, o.str());
+      return h;
+    }
+  }
+  for (std::size_t i = 0; i < P_.size(); ++i) {
+    if (P_.phase[i] == kFluid && !domain_.contains(P_.x[i], P_.y[i])) {
+      fail(Failure::ParticleEscaped, where(P_, i) + " left the domain");
+      return h;
+    }
+  }
+  if (dt < scene_.health.dt_floor_fraction * initial_dt_) {
+    std::ostringstream o;
+    o << "dt = " << dt << " s fell below " << scene_.health.dt_floor_fraction
+      << " of the initial " << initial_dt_ << " s";
+    fail(Failure::TimeStepCollapse, o.str());
+  }
+  return h;
+}
+
+double Simulation::probe_pressure(double x, double y) const {
+  double pw = 0.0, w = 0.0;
+  IndexRange ranges[3];
+  const int nr = grid_.neighbour_ranges_at(x, y, ranges);
+  with_kernel(scene_.scheme.kernel, h_, [&](auto kernel) {
+    for (int k = 0; k < nr; ++k)
+      for (std::uint32_t j = ranges[k].begin; j < ranges[k].end; ++j) {
+        if (P_.phase[j] != kFluid) continue;
+        const double r = std::hypot(x - P_.x[j], y - P_.y[j]);
+        if (r >= kernel.support) continue;
+        const double wv = kernel.W(r) * P_.volume[j];
+        pw += P_.p[j] * wv;
+        w += wv;
+      }
+    return 0;
+  });
+  return w > 0.0 ? pw / w : std::nan("");
+}
+
+std::uint64_t Simulation::count_pairs() const {
+  const double s2 = scheme_.support() * scheme_.support();
+  std::uint64_t pairs = 0;
+  const auto n = static_cast<std::int64_t>(P_.size());
+#pragma omp parallel for reduction(+ : pairs) schedule(static)
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::uint32_t>(ii);
+    IndexRange ranges[3];
+    const int nr = grid_.neighbour_ranges_of(i, ranges);
+    for (int k = 0; k < nr; ++k)
+      for (std::uint32_t j = ranges[k].begin; j < ranges[k].end; ++j) {
+        const double dx = P_.x[i] - P_.x[j], dy = P_.y[i] - P_.y[j];
+        const double r2 = dx * dx + dy * dy;
+        pairs += (j != i && r2 < s2) ? 1u : 0u;
+      }
+  }
+  return pairs;
+}
+
+}  // namespace slamsph

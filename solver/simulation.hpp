@@ -1,0 +1,81 @@
+#pragma once
+// One run of a scene: the particles, the compiled scheme variant, the neighbour grid and the time
+// loop, with the health checks that end a run with a named diagnosis instead of letting it run on.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "solver/cell_grid.hpp"
+#include "solver/particles.hpp"
+#include "solver/scene.hpp"
+#include "solver/scheme.hpp"
+#include "solver/time_integration.hpp"
+
+namespace slamsph {
+
+// Whole-domain figures of the current state (fluid particles only).
+struct Diagnostics {
+  double kinetic_energy = 0.0;         // sum 1/2 rho_i V_i |u_i|^2 per unit depth [J/m]
+  double fluid_mass = 0.0;             // sum rho_i V_i per unit depth [kg/m]
+  double max_density_deviation = 0.0;  // max |rho_i / rho0 - 1|
+  double max_speed = 0.0;
+  std::size_t free_surface_particles = 0;
+  bool finite = true;  // every position, velocity and density finite
+};
+
+// Why a run stopped early; None while healthy.
+enum class Failure { None, NotFinite, DensityOutOfBounds, ParticleEscaped, TimeStepCollapse };
+std::string to_string(Failure f);
+
+struct Health {
+  Failure failure = Failure::None;
+  std::string diagnosis;  // one line naming what went wrong, where and when
+  bool ok() const { return failure == Failure::None; }
+};
+
+class Simulation {
+ public:
+  // The scene's geometry (a tank), built by the scene's own generator.
+  explicit Simulation(const Scene& scene);
+  // Prepared particles in a given domain: the scene supplies the scheme, fluid and limits.
+  Simulation(const Scene& scene, Particles initial, const Box& domain);
+
+  const Scene& scene() const { return scene_; }
+  const Particles& particles() const { return P_; }
+  Particles& particles() { return P_; }
+  const Scheme& scheme() const { return scheme_; }
+  const CellGrid& grid() const { return grid_; }
+  double time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  double last_dt() const { return last_dt_; }
+  double initial_dt() const { return initial_dt_; }
+  double smoothing_length() const { return h_; }
+
+  // One predictor-corrector step (section 3.7); returns the health after it.
+  Health step();
+  Diagnostics diagnostics() const;
+  // Pressure from the current density (3.33): the corrector leaves p at the half step, so output
+  // calls this first to report p consistent with rho at t^{n+1}.
+  void refresh_pressure() { scheme_.pressure(P_); }
+  // Shepard interpolation of the fluid pressure at a point; NaN where no fluid is within support.
+  double probe_pressure(double x, double y) const;
+  // The largest stable step at the current state: acoustic CFL (3.45), viscous and body-force.
+  double stable_dt() const;
+  // Pair count of the current neighbour lists (ordered pairs i != j within the support).
+  std::uint64_t count_pairs() const;
+
+ private:
+  Health check_health(double dt) const;
+  Scene scene_;
+  double h_;
+  TaitEquationOfState eos_;
+  Scheme scheme_;
+  Particles P_;
+  CellGrid grid_;
+  Box domain_;
+  CorrectionWeights corrections_;
+  double time_ = 0.0, last_dt_ = 0.0, initial_dt_ = 0.0;
+  std::int64_t steps_ = 0;
+};
+
+}  // namespace slamsph

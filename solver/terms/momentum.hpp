@@ -1,0 +1,39 @@
+#pragma once
+// Momentum, thesis (3.35) in the dimensionally consistent form (DESIGN.md):
+//   du_i/dt = -(psi_i / rho_i) sum_j (p_i / psi_i^2 + p_j / psi_j^2) grad_i W_ij
+//             + K nu sum_j Pi_ij grad_i W_ij V_j + g,                K = 2 (n + 2) = 8 in 2-D
+// with (3.36) Pi_ij = (u_j - u_i) . (r_j - r_i) / |r_j - r_i|^2 = (u_i - u_j) . r_ij / |r_ij|^2.
+// With uniform particle mass m (rho = m psi) the pressure part is the textbook
+// -sum_j m (p_i / rho_i^2 + p_j / rho_j^2) grad W. The viscous part is compiled in only when used.
+#include <cstdint>
+
+#include "solver/pair_loops.hpp"
+#include "solver/terms/scheme_params.hpp"
+
+namespace slamsph {
+
+template <bool Viscous>
+struct Momentum {
+  double ux, uy, pi_term, px = 0.0, py = 0.0, vx = 0.0, vy = 0.0;
+  double viscous_factor, gravity;
+  Momentum(const Particles& P, std::uint32_t i, const SchemeParams& s)
+      : ux(P.vx[i]), uy(P.vy[i]), pi_term(P.p_over_psi2[i]), viscous_factor(s.viscous_factor),
+        gravity(s.gravity) {}
+  void pair(const Particles& P, const GradientPair& q) {
+    const double pij = pi_term + P.p_over_psi2[q.j];
+    px += pij * q.gx;
+    py += pij * q.gy;
+    if constexpr (Viscous) {
+      const double Pi = ((ux - P.vx[q.j]) * q.rx + (uy - P.vy[q.j]) * q.ry) / q.r2 * P.volume[q.j];
+      vx += Pi * q.gx;
+      vy += Pi * q.gy;
+    }
+  }
+  void store(Particles& P, std::uint32_t i) const {
+    const double s = -P.psi[i] / P.rho[i];
+    P.ax[i] = s * px + viscous_factor * vx;
+    P.ay[i] = s * py + viscous_factor * vy + gravity;
+  }
+};
+
+}  // namespace slamsph

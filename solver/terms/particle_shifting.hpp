@@ -1,0 +1,42 @@
+#pragma once
+// Particle shifting, thesis (3.41-3.43):
+//   delta r_i = C sum_j (r_ij / |r_ij|^3) r0^2 u_cff dt,  r0 = (1/N) sum_j |r_ij|,  u_cff = |delta u_i|
+// with r_ij = r_i - r_j (the shift pushes a particle away from crowded neighbours) and delta u_i of
+// (3.40). C = 1 is the thesis' form. This term stores delta r_i / dt; the integrator multiplies by
+// the step. Only fluid particles shift. It must follow VelocityAverage in a pass, whose store()
+// writes the delta u it reads.
+#include <cmath>
+#include <cstdint>
+
+#include "solver/pair_loops.hpp"
+#include "solver/terms/scheme_params.hpp"
+
+namespace slamsph {
+
+struct ParticleShifting {
+  double sx = 0.0, sy = 0.0, r_sum = 0.0, coefficient;
+  std::uint32_t n = 0;
+  ParticleShifting(const Particles&, std::uint32_t, const SchemeParams& s)
+      : coefficient(s.shifting_coefficient) {}
+  void pair(const Particles&, const KernelPair& q) {
+    if (q.r == 0.0) return;  // self (and coincident particles, which have no direction)
+    const double inv_r3 = 1.0 / (q.r * q.r * q.r);
+    sx += q.rx * inv_r3;
+    sy += q.ry * inv_r3;
+    r_sum += q.r;
+    ++n;
+  }
+  void store(Particles& P, std::uint32_t i) const {
+    if (P.phase[i] != static_cast<std::uint8_t>(Phase::Fluid) || n == 0) {
+      P.shift_x[i] = P.shift_y[i] = 0.0;
+      return;
+    }
+    const double r0 = r_sum / n;
+    const double u_cff = std::hypot(P.du_x[i], P.du_y[i]);
+    const double s = coefficient * r0 * r0 * u_cff;
+    P.shift_x[i] = s * sx;
+    P.shift_y[i] = s * sy;
+  }
+};
+
+}  // namespace slamsph

@@ -1,0 +1,34 @@
+#pragma once
+// Test helpers: particle lattices, optionally perturbed, and a scheme to run single passes on them.
+#include <cstdint>
+#include <random>
+
+#include "solver/cell_grid.hpp"
+#include "solver/particles.hpp"
+#include "solver/scheme.hpp"
+
+namespace slamsph::testing {
+
+// n x n fluid particles at spacing dx over [0, n dx]^2, each moved by a uniform random offset of
+// at most `jitter * dx` per coordinate (fixed seed).
+inline Particles square_lattice(int n, double dx, double jitter = 0.0, unsigned seed = 7) {
+  Particles P;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      P.add((i + 0.5) * dx + jitter * dx * u(rng), (j + 0.5) * dx + jitter * dx * u(rng), 1000.0,
+            Phase::Fluid);
+  return P;
+}
+
+inline Box lattice_box(int n, double dx) { return Box{-dx, -dx, (n + 1) * dx, (n + 1) * dx}; }
+
+// Whether particle i is at least `margin` from every edge of the lattice, so that its support is
+// full.
+inline bool interior(const Particles& P, std::size_t i, int n, double dx, double margin) {
+  const double L = n * dx;
+  return P.x[i] > margin && P.x[i] < L - margin && P.y[i] > margin && P.y[i] < L - margin;
+}
+
+}  // namespace slamsph::testing

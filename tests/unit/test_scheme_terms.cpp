@@ -1,0 +1,195 @@
+// The scheme's terms on lattices, against what the mathematics says they must give.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "lattice.hpp"
+#include "solver/equation_of_state.hpp"
+#include "solver/kernel.hpp"
+#include "solver/scheme.hpp"
+
+using namespace slamsph;
+using slamsph::testing::interior;
+using slamsph::testing::lattice_box;
+using slamsph::testing::square_lattice;
+
+namespace {
+
+SchemeConfig quintic_config(double dx) {
+  SchemeConfig c;
+  c.kernel = KernelType::Quintic;
+  c.h = 1.33 * dx;
+  return c;
+}
+
+const TaitEquationOfState kEos(1000.0, 40.0, 7.0);
+
+}  // namespace
+
+TEST(EquationOfState, TaitRoundTripAndReferenceState) {
+  EXPECT_EQ(kEos.pressure(1000.0), 0.0);
+  for (double rho : {980.0, 999.0, 1000.5, 1010.0, 1050.0})
+    EXPECT_NEAR(kEos.density(kEos.pressure(rho)), rho, 1e-10 * rho);
+  for (double p : {-2000.0, 0.0, 9810.0, 2.0e5}) EXPECT_NEAR(kEos.pressure(kEos.density(p)), p, 1e-9 * 2e5);
+  // dp/drho at rho0 is c0^2 (linearised Tait); central difference, step 1e-4 rho0.
+  const double e = 0.1;
+  EXPECT_NEAR((kEos.pressure(1000.0 + e) - kEos.pressure(1000.0 - e)) / (2 * e), 1600.0, 1e-3);
+  // gamma != 7 goes through pow(): same closed form.
+  const TaitEquationOfState eos3(1000.0, 40.0, 3.0);
+  EXPECT_NEAR(eos3.pressure(1010.0), 1000.0 * 1600.0 / 3.0 * (std::pow(1.01, 3) - 1.0), 1e-8);
+}
+
+TEST(GradientCorrection, ReproducesLinearFieldsOnPerturbedParticles) {
+  const int n = 24;
+  const double dx = 0.01;
+  Particles P = square_lattice(n, dx, 0.25);
+  SchemeConfig c = quintic_config(dx);
+  const Scheme scheme(c, kEos);
+  P.allocate_scratch(scheme.fields());
+  CellGrid grid(lattice_box(n, dx), scheme.support());
+  grid.sort(P);
+  scheme.kernel_sums(P, grid, false);
+  scheme.gradient_correction(P, grid);
+
+  // f = 3 + 2 x - 5 y: the corrected difference gradient sum_j V_j (f_j - f_i) L_i grad W_ij
+  // equals (2, -5) exactly, up to round-off, wherever L_i is the inverse (not the guarded I).
+  auto f = [](double x, double y) { return 3.0 + 2.0 * x - 5.0 * y; };
+  const QuinticKernel k(c.h);
+  int checked = 0;
+  for (std::uint32_t i = 0; i < P.size(); ++i) {
+    double gx = 0, gy = 0;
+    IndexRange ranges[3];
+    const int nr = grid.neighbour_ranges_of(i, ranges);
+    for (int r = 0; r < nr; ++r)
+      for (std::uint32_t j = ranges[r].begin; j < ranges[r].end; ++j) {
+        const double rx = P.x[i] - P.x[j], ry = P.y[i] - P.y[j];
+        const double d = std::hypot(rx, ry);
+        if (j == i || d >= k.support) continue;
+        const double wx = k.F(d) * rx, wy = k.F(d) * ry;
+        const double cx = P.L00[i] * wx + P.L01[i] * wy, cy = P.L10[i] * wx + P.L11[i] * wy;
+        const double df = f(P.x[j], P.y[j]) - f(P.x[i], P.y[i]);
+        gx += P.volume[j] * df * cx;
+        gy += P.volume[j] * df * cy;
+      }
+    const bool guarded = P.L00[i] == 1.0 && P.L01[i] == 0.0 && P.L10[i] == 0.0 && P.L11[i] == 1.0;
+    if (guarded) continue;
+    // Round-off: ~45 terms of size |f| ~ 5 with V |grad W| ~ 1/dx, summed and multiplied by L.
+    EXPECT_NEAR(gx, 2.0, 1e-10);
+    EXPECT_NEAR(gy, -5.0, 1e-10);
+    ++checked;
+  }
+  // Every particle of a full square has enough support for the correction (det M >= 0.1).
+  EXPECT_EQ(checked, n * n);
+}
+
+TEST(GradientCorrection, GuardKeepsIsolatedParticlesUncorrected) {
+  Particles P;
+  P.add(0.5, 0.5, 1000.0, Phase::Fluid);
+  P.add(0.51, 0.5, 1000.0, Phase::Fluid);  // a pair: M has rank one
+  const Scheme scheme(quintic_config(0.01), kEos);
+  P.allocate_scratch(scheme.fields());
+  CellGrid grid(Box{0, 0, 1, 1}, scheme.support());
+  grid.sort(P);
+  scheme.kernel_sums(P, grid, false);
+  scheme.gradient_correction(P, grid);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(P.L00[i], 1.0);
+    EXPECT_EQ(P.L01[i], 0.0);
+    EXPECT_EQ(P.L10[i], 0.0);
+    EXPECT_EQ(P.L11[i], 1.0);
+    EXPECT_TRUE(std::isfinite(P.L00[i]));
+  }
+}
+
+TEST(DensityFilter, KeepsAConstantField) {
+  const int n = 20;
+  const double dx = 0.01;
+  Particles P = square_lattice(n, dx, 0.3);
+  for (double& r : P.rho) r = 1012.5;
+  const Scheme scheme(quintic_config(dx), kEos);
+  P.allocate_scratch(scheme.fields());
+  CellGrid grid(lattice_box(n, dx), scheme.support());
+  grid.sort(P);
+  scheme.kernel_sums(P, grid, true);
+  // (3.39) is a Shepard average: exact for a constant, edges and disorder included.
+  for (double r : P.rho) EXPECT_NEAR(r, 1012.5, 1e-10);
+}
+
+TEST(DensityFilter, SmoothsANoisyField) {
+  const int n = 20;
+  const double dx = 0.01;
+  Particles P = square_lattice(n, dx);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double& r : P.rho) r = 1000.0 + u(rng);
+  const Scheme scheme(quintic_config(dx), kEos);
+  P.allocate_scratch(scheme.fields());
+  CellGrid grid(lattice_box(n, dx), scheme.support());
+  grid.sort(P);
+  auto variance = [&] {
+    double s = 0, s2 = 0;
+    for (double r : P.rho) s += r, s2 += r * r;
+    const double N = static_cast<double>(P.size());
+    const double m = s / N;
+    return s2 / N - m * m;
+  };
+  const double before = variance();
+  scheme.kernel_sums(P, grid, true);
+  // Averaging over ~44 neighbours with weights W divides the variance of white noise by about
+  // sum(W^2)/(sum W)^2 ~ 1/15 on this lattice; asserting a factor 5 leaves room for edge particles.
+  EXPECT_LT(variance(), before / 5.0);
+}
+
+TEST(ParticleShifting, ZeroOnAPerfectLattice) {
+  const int n = 24;
+  const double dx = 0.01;
+  Particles P = square_lattice(n, dx);
+  // Velocities that differ from particle to particle, so that u_cff = |delta u| > 0 (3.43).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < P.size(); ++i) P.vx[i] = u(rng), P.vy[i] = u(rng);
+  const Scheme scheme(quintic_config(dx), kEos);
+  P.allocate_scratch(scheme.fields());
+  CellGrid grid(lattice_box(n, dx), scheme.support());
+  grid.sort(P);
+  scheme.kernel_sums(P, grid, false);
+  const double support = scheme.support();
+  int interior_count = 0;
+  double edge_max = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double s = std::hypot(P.shift_x[i], P.shift_y[i]);
+    if (interior(P, i, n, dx, support)) {
+      // The sum of r_ij / r^3 over a symmetric neighbourhood cancels; scale of one term:
+      // r0^2 u_cff / dx^2 ~ 5 u_cff, so 1e-12 is round-off.
+      EXPECT_LT(s, 1e-12) << "particle " << P.id[i];
+      EXPECT_GT(std::hypot(P.du_x[i], P.du_y[i]), 0.0);
+      ++interior_count;
+    } else {
+      edge_max = std::max(edge_max, s);
+    }
+  }
+  EXPECT_GT(interior_count, 100);
+  // At the edges the neighbourhood is one-sided and the shift is not zero: the test is not vacuous.
+  EXPECT_GT(edge_max, 1e-3);
+}
+
+TEST(ParticleShifting, PushesACrowdedParticleAway) {
+  const int n = 24;
+  const double dx = 0.01;
+  Particles P = square_lattice(n, dx);
+  // Move the centre particle towards its right neighbour: the shift must push it back (-x).
+  const std::size_t c = (n / 2) * n + n / 2;
+  P.x[c] += 0.3 * dx;
+  for (std::size_t i = 0; i < P.size(); ++i) P.vx[i] = (i % 2) ? 0.1 : -0.1;
+  const Scheme scheme(quintic_config(dx), kEos);
+  P.allocate_scratch(scheme.fields());
+  CellGrid grid(lattice_box(n, dx), scheme.support());
+  grid.sort(P);
+  scheme.kernel_sums(P, grid, false);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.id[i] == c) {
+      EXPECT_LT(P.shift_x[i], 0.0);
+      EXPECT_NEAR(P.shift_y[i], 0.0, 1e-12);
+    }
+}

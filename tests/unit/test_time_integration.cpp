@@ -1,0 +1,70 @@
+// The predictor-corrector of section 3.7 on cases with exact answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/scene.hpp"
+#include "solver/simulation.hpp"
+
+using namespace slamsph;
+
+namespace {
+Scene lone_particle_scene() {
+  Scene s;
+  s.name = "free_fall";
+  s.dx = 0.01;
+  s.gravity = -9.81;
+  s.fluid.c0 = 20.0;
+  s.tank.water_depth = 0.5;
+  s.health.max_density_deviation = 0.5;
+  return s;
+}
+}  // namespace
+
+TEST(TimeIntegration, LoneParticleFallsExactly) {
+  // A single fluid particle with no neighbours feels only gravity; the scheme is exact for
+  // constant acceleration (r^{n+1} = r^n + u^n dt + g dt^2 / 2), so after many steps of varying
+  // dt the position equals y0 + v0 t + g t^2 / 2 to round-off.
+  Scene s = lone_particle_scene();
+  Particles P;
+  P.add(0.5, 0.9, 1000.0, Phase::Fluid);
+  P.vx[0] = 0.3;
+  P.vy[0] = 1.5;
+  Simulation sim(s, P, Box{-1, -1, 2, 2});
+  double t_end = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const Health h = sim.step();
+    ASSERT_TRUE(h.ok()) << h.diagnosis;
+    t_end = sim.time();
+  }
+  const Particles& Q = sim.particles();
+  const double t = t_end;
+  // Round-off: 2000 steps accumulate ~2000 * 1e-16 relative on coordinates of order 1-10.
+  EXPECT_NEAR(Q.y[0], 0.9 + 1.5 * t - 0.5 * 9.81 * t * t, 1e-11);
+  EXPECT_NEAR(Q.x[0], 0.5 + 0.3 * t, 1e-12);
+  EXPECT_NEAR(Q.vy[0], 1.5 - 9.81 * t, 1e-11);
+  EXPECT_NEAR(Q.rho[0], 1000.0, 1e-12);
+  // The step for a lone particle is the acoustic CFL (3.45) with the speed at the start of the
+  // step, or the body-force limit 0.25 sqrt(h / g).
+  const double h = s.smoothing_length(), dt = sim.last_dt(), t0 = t - dt;
+  EXPECT_NEAR(dt, std::min(0.1 * h / (20.0 + std::hypot(0.3, 1.5 - 9.81 * t0)),
+                           0.25 * std::sqrt(h / 9.81)),
+              1e-15);
+}
+
+TEST(TimeIntegration, UnstableStepIsDiagnosed) {
+  // A still tank with an acoustic CFL of 5 must blow up, and be stopped with a named diagnosis.
+  Scene s;
+  s.name = "unstable";
+  s.dx = 0.05;
+  s.tank.width = 1.0;
+  s.tank.height = 1.0;
+  s.tank.water_depth = 0.5;
+  s.scheme.cfl = 5.0;
+  Simulation sim(s);
+  Health h;
+  for (int k = 0; k < 2000 && h.ok(); ++k) h = sim.step();
+  ASSERT_FALSE(h.ok());
+  EXPECT_FALSE(h.diagnosis.empty());
+  EXPECT_NE(h.failure, Failure::None);
+}
