@@ -31,6 +31,8 @@ add_library(slamsph_warnings INTERFACE)
 target_compile_options(slamsph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion)
 add_library(slamsph_tuning INTERFACE)
+# Math without errno and traps: sqrt becomes one instruction; IEEE results are unchanged.
+target_compile_options(slamsph_tuning INTERFACE -fno-math-errno -fno-trapping-math)
 if(SLAMSPH_NATIVE)
   target_compile_options(slamsph_tuning INTERFACE -march=native)
 endif()

@@ -49,7 +49,7 @@ void BM_ForcePass(benchmark::State& state) {
   Simulation& sim = tank(0.01);
   Particles& P = sim.particles();
   for (auto _ : state) {
-    sim.scheme().forces(P, sim.grid());
+    sim.scheme().forces(P, sim.neighbours());
     benchmark::DoNotOptimize(P.ax.data());
   }
   set_pair_counters(state, sim, threads);
@@ -60,7 +60,7 @@ void BM_KernelSums(benchmark::State& state) {
   omp_set_num_threads(threads);
   Simulation& sim = tank(0.01);
   for (auto _ : state) {
-    sim.scheme().kernel_sums(sim.particles(), sim.grid(), false);
+    sim.scheme().kernel_sums(sim.particles(), sim.neighbours(), false);
     benchmark::DoNotOptimize(sim.particles().psi.data());
   }
   set_pair_counters(state, sim, threads);
@@ -71,9 +71,17 @@ void BM_GradientCorrection(benchmark::State& state) {
   omp_set_num_threads(threads);
   Simulation& sim = tank(0.01);
   for (auto _ : state) {
-    sim.scheme().gradient_correction(sim.particles(), sim.grid());
+    sim.scheme().gradient_correction(sim.particles(), sim.neighbours());
     benchmark::DoNotOptimize(sim.particles().L00.data());
   }
+  set_pair_counters(state, sim, threads);
+}
+
+void BM_NeighbourUpdate(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  omp_set_num_threads(threads);
+  Simulation& sim = tank(0.01);
+  for (auto _ : state) sim.update_neighbours();
   set_pair_counters(state, sim, threads);
 }
 
@@ -93,6 +101,7 @@ void BM_FullStep(benchmark::State& state) {
 BENCHMARK(BM_ForcePass)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_KernelSums)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GradientCorrection)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeighbourUpdate)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullStep)
     ->Args({1, 10})
     ->Args({2, 10})

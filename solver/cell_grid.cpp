@@ -12,7 +12,7 @@ CellGrid::CellGrid(const Box& box, double cell_size) : box_(box), cell_(cell_siz
   cell_start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
 }
 
-void CellGrid::sort(Particles& particles) {
+void CellGrid::sort(Particles& particles, bool mid_step) {
   const std::size_t n = particles.size();
   cell_of_.resize(n);
   const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_;
@@ -29,7 +29,7 @@ void CellGrid::sort(Particles& particles) {
   for (std::size_t i = 0; i < n; ++i) order_[counts_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   bool identity = true;
   for (std::size_t k = 0; k < n && identity; ++k) identity = order_[k] == k;
-  if (!identity) particles.permute(order_);
+  if (!identity) particles.permute(order_, mid_step);
   for (std::size_t k = 0; k < n; ++k) cell_of_[k] = static_cast<std::uint32_t>(
       cell_y(particles.y[k]) * nx_ + cell_x(particles.x[k]));
 }

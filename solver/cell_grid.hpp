@@ -33,7 +33,7 @@ class CellGrid {
   // Sorts `particles` into cell order (permuting their persistent state) and rebuilds the cell
   // table. Particles outside the box are clamped into the edge cells (the caller's health check
   // reports them); NaN positions go to cell 0.
-  void sort(Particles& particles);
+  void sort(Particles& particles, bool mid_step = false);
 
   int nx() const { return nx_; }
   int ny() const { return ny_; }

@@ -1,5 +1,5 @@
 #pragma once
-// The two gather loops of the scheme. Each particle i sums over its neighbours j in cell order;
+// The two gather loops of the scheme. Each particle i sums over its neighbour list (cell order);
 // a pass is a list of terms (one header each under solver/terms/), and only the listed terms are
 // compiled into its inner loop. A term is a small struct:
 //   Term(const Particles&, uint32 i, const Params&)   per-i set-up, accumulators start at zero
@@ -10,49 +10,89 @@
 #include <cmath>
 #include <cstdint>
 #include <tuple>
+#include <vector>
 
-#include "solver/cell_grid.hpp"
+#include "solver/neighbour_list.hpp"
 #include "solver/particles.hpp"
 
 namespace slamsph {
 
-// r_ij = r_i - r_j, its length, and W(r_ij).
+// r_ij = r_i - r_j, its length, and W(r_ij). The list holds pairs up to support + skin; beyond the
+// support W and F are zero, so a term needs no range check of its own.
 struct KernelPair {
   std::uint32_t i, j;
   double rx, ry, r, w;
 };
 
-// r_ij, |r_ij|^2 and the (possibly corrected) kernel gradient grad_i W_ij.
+// r_ij, 1 / |r_ij|^2 and the (possibly corrected) kernel gradient grad_i W_ij.
 struct GradientPair {
   std::uint32_t i, j;
-  double rx, ry, r2, gx, gy;
+  double rx, ry, inv_r2, gx, gy;
 };
 
 // Which particles a pass visits.
 enum class Visit { All, FluidOnly };
 
+// Each particle's loop runs in two stages: first the geometry and kernel of all its list entries
+// into small per-thread buffers, a loop without reductions that the compiler vectorises (the
+// clamps and selects of the kernels become vector blends, not the mispredicted branches they
+// are in scalar code); then the terms accumulate over the buffers.
+struct PairBuffers {
+  std::vector<double> rx, ry, r, w;
+  void reserve(std::size_t m) {
+    if (rx.size() < m) {
+      const std::size_t n = 2 * m;
+      rx.resize(n);
+      ry.resize(n);
+      r.resize(n);
+      w.resize(n);
+    }
+  }
+};
+
+inline PairBuffers& pair_buffers() {
+  thread_local PairBuffers buffers;
+  return buffers;
+}
+
 template <class Kernel, class Params, class... Terms>
-void kernel_sum_pass(const Kernel& kernel, const CellGrid& grid, Particles& P,
+void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles& P,
                      const Params& params) {
   const auto n = static_cast<std::int64_t>(P.size());
   const double* __restrict x = P.x.data();
   const double* __restrict y = P.y.data();
+  const double w0 = kernel.W(0.0);
 #pragma omp parallel for schedule(static)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::uint32_t>(ii);
-    std::tuple<Terms...> terms{Terms(P, i, params)...};
-    IndexRange ranges[3];
-    const int nr = grid.neighbour_ranges_of(i, ranges);
+    const std::uint32_t* __restrict nb = list.begin(i);
+    const auto m = static_cast<std::size_t>(list.end(i) - nb);
+    PairBuffers& b = pair_buffers();
+    b.reserve(m);
+    double* __restrict brx = b.rx.data();
+    double* __restrict bry = b.ry.data();
+    double* __restrict br = b.r.data();
+    double* __restrict bw = b.w.data();
     const double xi = x[i], yi = y[i];
-    for (int k = 0; k < nr; ++k) {
-      for (std::uint32_t j = ranges[k].begin; j < ranges[k].end; ++j) {
-        const double rx = xi - x[j], ry = yi - y[j];
-        const double r2 = rx * rx + ry * ry;
-        if (r2 >= kernel.support2) continue;
-        const double r = std::sqrt(r2);
-        const KernelPair q{i, j, rx, ry, r, kernel.W(r)};
-        std::apply([&](auto&... t) { (t.pair(P, q), ...); }, terms);
-      }
+    const Kernel kernel_local = kernel;  // a local copy cannot alias the buffers
+    // The gather of neighbour positions stays scalar (vector gathers are slow on this hardware,
+    // and GCC does not emit them); the arithmetic then runs on contiguous buffers.
+    for (std::size_t k = 0; k < m; ++k) {
+      brx[k] = xi - x[nb[k]];
+      bry[k] = yi - y[nb[k]];
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      const double rx = brx[k], ry = bry[k];
+      const double r = std::sqrt(rx * rx + ry * ry);
+      br[k] = r;
+      bw[k] = kernel_local.W(r);
+    }
+    std::tuple<Terms...> terms{Terms(P, i, params)...};
+    const KernelPair self{i, i, 0.0, 0.0, 0.0, w0};
+    std::apply([&](auto&... t) { (t.pair(P, self), ...); }, terms);
+    for (std::size_t k = 0; k < m; ++k) {
+      const KernelPair q{i, nb[k], brx[k], bry[k], br[k], bw[k]};
+      std::apply([&](auto&... t) { (t.pair(P, q), ...); }, terms);
     }
     std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
   }
@@ -66,11 +106,33 @@ struct GradientPass;
 template <bool Corrected, class Kernel, class Params, class... FT, class... WT>
 struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT...>> {
   template <class... T>
-  static inline void sum(const Kernel& kernel, const IndexRange* ranges, int nr,
-                         const Particles& P, std::uint32_t i, std::tuple<T...>& terms) {
+  static inline void sum(const Kernel& kernel, const NeighbourList& list, const Particles& P,
+                         std::uint32_t i, std::tuple<T...>& terms) {
     const double* __restrict x = P.x.data();
     const double* __restrict y = P.y.data();
+    const std::uint32_t* __restrict nb = list.begin(i);
+    const auto m = static_cast<std::size_t>(list.end(i) - nb);
+    PairBuffers& b = pair_buffers();
+    b.reserve(m);
+    double* __restrict brx = b.rx.data();
+    double* __restrict bry = b.ry.data();
+    double* __restrict bf = b.r.data();    // F(r_ij)
+    double* __restrict binv = b.w.data();  // 1 / r_ij^2
     const double xi = x[i], yi = y[i];
+    const Kernel kernel_local = kernel;  // a local copy cannot alias the buffers
+    for (std::size_t k = 0; k < m; ++k) {
+      brx[k] = xi - x[nb[k]];
+      bry[k] = yi - y[nb[k]];
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      const double rx = brx[k], ry = bry[k];
+      const double r2 = rx * rx + ry * ry;
+      // Coincident particles have no direction: their gradient and 1/r^2 are set to zero.
+      const bool apart = r2 > 0.0;
+      const double r = std::sqrt(r2), inv_r = 1.0 / (apart ? r : 1.0);
+      bf[k] = apart ? kernel_local.F(r, inv_r) : 0.0;
+      binv[k] = apart ? inv_r * inv_r : 0.0;
+    }
     double l00 = 1.0, l01 = 0.0, l10 = 0.0, l11 = 1.0;
     if constexpr (Corrected) {
       l00 = P.L00[i];
@@ -78,38 +140,32 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
       l10 = P.L10[i];
       l11 = P.L11[i];
     }
-    for (int k = 0; k < nr; ++k) {
-      for (std::uint32_t j = ranges[k].begin; j < ranges[k].end; ++j) {
-        const double rx = xi - x[j], ry = yi - y[j];
-        const double r2 = rx * rx + ry * ry;
-        if (r2 >= kernel.support2 || r2 == 0.0) continue;
-        const double f = kernel.F(std::sqrt(r2));
-        double gx = f * rx, gy = f * ry;
-        if constexpr (Corrected) {
-          const double cx = l00 * gx + l01 * gy, cy = l10 * gx + l11 * gy;
-          gx = cx;
-          gy = cy;
-        }
-        const GradientPair q{i, j, rx, ry, r2, gx, gy};
-        std::apply([&](auto&... t) { (t.pair(P, q), ...); }, terms);
+    for (std::size_t k = 0; k < m; ++k) {
+      const double rx = brx[k], ry = bry[k], f = bf[k];
+      double gx = f * rx, gy = f * ry;
+      if constexpr (Corrected) {
+        const double cx = l00 * gx + l01 * gy, cy = l10 * gx + l11 * gy;
+        gx = cx;
+        gy = cy;
       }
+      const GradientPair q{i, nb[k], rx, ry, binv[k], gx, gy};
+      std::apply([&](auto&... t) { (t.pair(P, q), ...); }, terms);
     }
   }
 
-  static void run(const Kernel& kernel, const CellGrid& grid, Particles& P, const Params& params) {
+  static void run(const Kernel& kernel, const NeighbourList& list, Particles& P,
+                  const Params& params) {
     const auto n = static_cast<std::int64_t>(P.size());
 #pragma omp parallel for schedule(static)
     for (std::int64_t ii = 0; ii < n; ++ii) {
       const auto i = static_cast<std::uint32_t>(ii);
-      IndexRange ranges[3];
-      const int nr = grid.neighbour_ranges_of(i, ranges);
       if (P.phase[i] == static_cast<std::uint8_t>(Phase::Fluid)) {
         std::tuple<FT...> terms{FT(P, i, params)...};
-        sum(kernel, ranges, nr, P, i, terms);
+        sum(kernel, list, P, i, terms);
         std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
       } else {
         std::tuple<WT...> terms{WT(P, i, params)...};
-        sum(kernel, ranges, nr, P, i, terms);
+        sum(kernel, list, P, i, terms);
         std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
       }
     }

@@ -54,7 +54,7 @@ void Particles::allocate_scratch(const FieldSet& f) {
   size_if(shift_y, f.shifting, n);
 }
 
-void Particles::permute(const std::vector<std::uint32_t>& order) {
+void Particles::permute(const std::vector<std::uint32_t>& order, bool mid_step) {
   std::vector<double> td;
   for (auto* v : {&x, &y, &vx, &vy, &rho}) apply_order(*v, order, td);
   std::vector<std::uint8_t> t8;
@@ -62,6 +62,13 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   if (!free_surface.empty()) apply_order(free_surface, order, t8);
   std::vector<std::uint32_t> t32;
   apply_order(id, order, t32);
+  if (!mid_step) return;
+  for (auto* v : {&x_n, &y_n, &vx_n, &vy_n, &rho_n, &ax, &ay, &drho, &p, &psi, &volume,
+                  &p_over_psi2, &L00, &L01, &L10, &L11, &rho_filtered, &du_x, &du_y, &shift_x,
+                  &shift_y})
+    if (!v->empty()) apply_order(*v, order, td);
+  std::vector<std::uint16_t> t16;
+  apply_order(neighbours, order, t16);
 }
 
 }  // namespace slamsph

@@ -49,8 +49,9 @@ struct Particles {
   void add(double px, double py, double density, Phase ph);
   // Sizes every always-used array and the optional ones of `f`; frees those `f` does not need.
   void allocate_scratch(const FieldSet& f);
-  // Reorders the persistent state by `order` (new index k takes old index order[k]).
-  void permute(const std::vector<std::uint32_t>& order);
+  // Reorders the particles by `order` (new index k takes old index order[k]): the persistent state
+  // between steps, and with `mid_step` also the step-start copies and every scratch field.
+  void permute(const std::vector<std::uint32_t>& order, bool mid_step = false);
 };
 
 }  // namespace slamsph

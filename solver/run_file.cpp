@@ -5,18 +5,23 @@
 //   RunFileError naming the file, the operation and HDF5's own innermost message. HDF5's automatic
 //   error printing is switched off for the duration of each public call (and restored after), so
 //   failures surface only as exceptions.
-// - The file is created with library-version bounds [1.8, 1.8]: the 1.8 object-header format gives
-//   dense attribute storage (no 64 KiB limit on an object's attributes), and pinning the upper bound
-//   keeps the file readable by any HDF5 >= 1.8 whichever library version wrote it. String
-//   attributes are scalar variable-length UTF-8 strings; their bytes live in the global heap, so a
-//   case text of hundreds of KiB is fine.
+// - The file is created with library-version bounds [1.8, 1.10]: the 1.8 object-header format gives
+//   dense attribute storage (no 64 KiB limit on an object's attributes), 1.10 gives virtual datasets
+//   (below), and pinning the upper bound keeps the file readable by any HDF5 >= 1.10 whichever
+//   library version wrote it. String attributes are scalar variable-length UTF-8 strings; their
+//   bytes live in the global heap, so a case text of hundreds of KiB is fine.
 // - HDF5's default file locking is kept: while a run is writing, another process can open the file
 //   only with HDF5_USE_FILE_LOCKING=FALSE in its environment (and may then see data up to the last
 //   flush: after each snapshot and status change). In this process, RunFileReader can read a file
 //   that a RunFile still holds open; it sees what has been flushed.
-// - XDMF: Polyvertex topology with an explicit connectivity array 0..n-1 (stored once per distinct
-//   particle count as /xdmf/connectivity_<n>). The XDMF 2 reader would default the connectivity,
-//   but the XDMF 3 readers make no cells without it, so it is written out for both.
+// - XDMF, checked with ParaView 5.11's three XDMF readers (XDMF Reader, Xdmf3ReaderS/T):
+//   * Geometry is "XY" from one n x 2 array, /xdmf/xy_<NNNNNN>: an HDF5 virtual dataset whose two
+//     columns map onto /snapshots/<NNNNNN>/x and /y, so no coordinate is stored twice. (Geometry
+//     "X_Y" with the two arrays directly works in the XDMF 2 reader but crashes ParaView's XDMF 3
+//     readers, and so does a JOIN function.)
+//   * Polyvertex topology with an explicit connectivity array 0..n-1, stored once per distinct
+//     particle count as /xdmf/connectivity_<n>: the XDMF 2 reader would default it, but the XDMF 3
+//     readers make no cells without it.
 #include "solver/run_file.hpp"
 
 #include <hdf5.h>
@@ -239,6 +244,7 @@ struct RunFile::Impl {
     double time;
     std::size_t n;
     std::string connectivity;  // HDF5 path of the 0..n-1 index array
+    std::string xy;            // HDF5 path of the n x 2 virtual coordinate array
   };
 
   std::string path;
@@ -271,7 +277,7 @@ struct RunFile::Impl {
           path, "cannot track attribute creation order");
     Hid fapl = checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, path,
                        "cannot create a file-access property list");
-    check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_V18), path,
+    check(H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_V110), path,
           "cannot set the library-version bounds");
     file = checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose, path,
                    "cannot create the file (does its directory exist and is it writable?)");
@@ -395,20 +401,56 @@ struct RunFile::Impl {
     if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
       fail_plain(path, "snapshot of " + std::to_string(n) + " particles is too large for XDMF");
     }
-    if (xdmf_group.get() < 0) xdmf_group = create_group(file.get(), "xdmf", H5P_DEFAULT, path);
     std::vector<std::int32_t> index(n);
     for (std::size_t i = 0; i < n; ++i) index[i] = static_cast<std::int32_t>(i);
-    write_array(xdmf_group.get(), "/xdmf", name.c_str(), H5T_STD_I32LE, H5T_NATIVE_INT32, n,
+    write_array(xdmf(), "/xdmf", name.c_str(), H5T_STD_I32LE, H5T_NATIVE_INT32, n,
                 index.data(), path);
     connectivity_sizes.insert(n);
     return full;
   }
 
+  hid_t xdmf() {
+    if (xdmf_group.get() < 0) xdmf_group = create_group(file.get(), "xdmf", H5P_DEFAULT, path);
+    return xdmf_group.get();
+  }
+
+  // An n x 2 virtual dataset /xdmf/xy_<name> whose columns are /snapshots/<name>/x and /y.
+  std::string virtual_xy(const std::string& name, std::size_t n) {
+    const std::string xy_name = "xy_" + name;
+    const std::string where = "/xdmf/" + xy_name;
+    const hsize_t dims[2] = {static_cast<hsize_t>(n), 2};
+    const hsize_t source_dims[1] = {static_cast<hsize_t>(n)};
+    Hid virtual_space = checked(H5Screate_simple(2, dims, nullptr), H5Sclose, path,
+                                "cannot create the dataspace of " + where);
+    Hid source_space = checked(H5Screate_simple(1, source_dims, nullptr), H5Sclose, path,
+                               "cannot create the source dataspace of " + where);
+    Hid dcpl = checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, path,
+                       "cannot create a dataset-creation property list");
+    const char* columns_of[2] = {"x", "y"};
+    for (hsize_t c = 0; c < 2; ++c) {
+      const hsize_t start[2] = {0, c};
+      const hsize_t count[2] = {static_cast<hsize_t>(n), 1};
+      const std::string source = "/snapshots/" + name + "/" + columns_of[c];
+      check(H5Sselect_hyperslab(virtual_space.get(), H5S_SELECT_SET, start, nullptr, count,
+                                nullptr),
+            path, "cannot select a column of " + where);
+      // "." is this file, whatever it is called later.
+      check(H5Pset_virtual(dcpl.get(), virtual_space.get(), ".", source.c_str(),
+                           source_space.get()),
+            path, "cannot map " + source + " into " + where);
+    }
+    check(H5Sselect_all(virtual_space.get()), path, "cannot select all of " + where);
+    checked(H5Dcreate2(xdmf(), xy_name.c_str(), H5T_IEEE_F64LE, virtual_space.get(), H5P_DEFAULT,
+                       dcpl.get(), H5P_DEFAULT),
+            H5Dclose, path, "cannot create virtual dataset " + where);  // closed at once
+    return where;
+  }
+
   void write_snapshot(const SnapshotView& s) {
     if (s.n > 0) {
       const std::pair<const char*, const void*> required[] = {
-          {"x", s.x},     {"y", s.y},         {"vx", s.vx}, {"vy", s.vy},
-          {"p", s.p},     {"rho", s.rho},     {"phase", s.phase}, {"id", s.id}};
+          {"x", s.x}, {"y", s.y},     {"vx", s.vx},       {"vy", s.vy},
+          {"p", s.p}, {"rho", s.rho}, {"phase", s.phase}, {"id", s.id}};
       for (const auto& field : required) {
         if (field.second == nullptr) {
           fail_plain(path, std::string("write_snapshot: field '") + field.first + "' is null");
@@ -444,9 +486,10 @@ struct RunFile::Impl {
     }
     // A grid of no points is not valid XDMF: such a snapshot is in the .h5 but not in the .xmf.
     std::string conn = s.n > 0 ? connectivity(s.n) : std::string();
+    std::string xy = s.n > 0 ? virtual_xy(name, s.n) : std::string();
     flush_file();
     if (s.n > 0) {
-      snapshots.push_back(SnapshotRecord{name, s.time, s.n, std::move(conn)});
+      snapshots.push_back(SnapshotRecord{name, s.time, s.n, std::move(conn), std::move(xy)});
       write_xdmf();
     }
   }
@@ -463,19 +506,18 @@ struct RunFile::Impl {
       const std::string n = std::to_string(r.n);
       const std::string base = h5 + ":/snapshots/" + r.name + "/";
       auto item = [&](const std::string& indent, const char* number_type, int precision,
-                      const std::string& ref) {
-        x << indent << "<DataItem Dimensions=\"" << n << "\" NumberType=\"" << number_type
+                      const std::string& ref, const std::string& dims) {
+        x << indent << "<DataItem Dimensions=\"" << dims << "\" NumberType=\"" << number_type
           << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << ref << "</DataItem>\n";
       };
       x << "      <Grid Name=\"" << r.name << "\" GridType=\"Uniform\">\n"
         << "        <Time Value=\"" << format_double(r.time) << "\"/>\n"
         << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n
         << "\" NodesPerElement=\"1\">\n";
-      item("          ", "Int", 4, h5 + ":" + r.connectivity);
+      item("          ", "Int", 4, h5 + ":" + r.connectivity, n);
       x << "        </Topology>\n"
-        << "        <Geometry GeometryType=\"X_Y\">\n";
-      item("          ", "Float", 8, base + "x");
-      item("          ", "Float", 8, base + "y");
+        << "        <Geometry GeometryType=\"XY\">\n";
+      item("          ", "Float", 8, h5 + ":" + r.xy, n + " 2");
       x << "        </Geometry>\n";
       struct Field {
         const char* name;
@@ -489,7 +531,7 @@ struct RunFile::Impl {
       for (const Field& f : fields) {
         x << "        <Attribute Name=\"" << f.name
           << "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
-        item("          ", f.number_type, f.precision, base + f.name);
+        item("          ", f.number_type, f.precision, base + f.name, n);
         x << "        </Attribute>\n";
       }
       x << "      </Grid>\n";

@@ -10,9 +10,13 @@
 //   /snapshots/<NNNNNN>/    one group per particle snapshot, attribute "time";
 //                           datasets x, y, vx, vy, p, rho (float64), phase, free_surface (uint8),
 //                           id (uint32), each of length n
+//   /xdmf/                  what the .xmf needs besides the snapshots: connectivity_<n> (int32
+//                           0..n-1, one per particle count) and xy_<NNNNNN> (n x 2 float64, a
+//                           virtual dataset over that snapshot's x and y: no extra storage)
 //   <run>.xmf               beside the .h5 file: an XDMF temporal collection of the snapshots
 //                           (Polyvertex topology, XY geometry from x and y, the rest as nodal
 //                           attributes), rewritten after every snapshot so a partial run opens too.
+// The file needs HDF5 >= 1.10 to read (virtual datasets).
 // The file is flushed after each snapshot and on each status change, so a run that stops early
 // leaves a readable file that says so.
 #include <cstdint>

@@ -20,51 +20,51 @@ namespace {
 template <bool Filter, bool Average, bool Shift>
 struct KernelSumTerms {
   template <class K>
-  static void run(const K& kernel, const CellGrid& grid, Particles& P, const SchemeParams& s) {
+  static void run(const K& kernel, const NeighbourList& list, Particles& P, const SchemeParams& s) {
     if constexpr (Shift) {
       static_assert(Average, "shifting reads delta u");
       if constexpr (Filter)
         kernel_sum_pass<K, SchemeParams, NumberDensity, DensityFilter, VelocityAverage,
-                        ParticleShifting>(kernel, grid, P, s);
+                        ParticleShifting>(kernel, list, P, s);
       else
         kernel_sum_pass<K, SchemeParams, NumberDensity, VelocityAverage, ParticleShifting>(
-            kernel, grid, P, s);
+            kernel, list, P, s);
     } else if constexpr (Average) {
       if constexpr (Filter)
-        kernel_sum_pass<K, SchemeParams, NumberDensity, DensityFilter, VelocityAverage>(kernel, grid,
+        kernel_sum_pass<K, SchemeParams, NumberDensity, DensityFilter, VelocityAverage>(kernel, list,
                                                                                         P, s);
       else
-        kernel_sum_pass<K, SchemeParams, NumberDensity, VelocityAverage>(kernel, grid, P, s);
+        kernel_sum_pass<K, SchemeParams, NumberDensity, VelocityAverage>(kernel, list, P, s);
     } else {
       if constexpr (Filter)
-        kernel_sum_pass<K, SchemeParams, NumberDensity, DensityFilter>(kernel, grid, P, s);
+        kernel_sum_pass<K, SchemeParams, NumberDensity, DensityFilter>(kernel, list, P, s);
       else
-        kernel_sum_pass<K, SchemeParams, NumberDensity>(kernel, grid, P, s);
+        kernel_sum_pass<K, SchemeParams, NumberDensity>(kernel, list, P, s);
     }
   }
 };
 
 template <class K, bool Average, bool Shift>
-void sums_variant(const Scheme& scheme, Particles& P, const CellGrid& grid, bool filter_now) {
+void sums_variant(const Scheme& scheme, Particles& P, const NeighbourList& list, bool filter_now) {
   const K kernel(scheme.config().h);
   if (filter_now)
-    KernelSumTerms<true, Average, Shift>::run(kernel, grid, P, scheme.config().params);
+    KernelSumTerms<true, Average, Shift>::run(kernel, list, P, scheme.config().params);
   else
-    KernelSumTerms<false, Average, Shift>::run(kernel, grid, P, scheme.config().params);
+    KernelSumTerms<false, Average, Shift>::run(kernel, list, P, scheme.config().params);
 }
 
 template <class K>
-void correction_variant(const Scheme& scheme, Particles& P, const CellGrid& grid) {
+void correction_variant(const Scheme& scheme, Particles& P, const NeighbourList& list) {
   GradientPass<false, K, SchemeParams, std::tuple<GradientCorrection>,
-               std::tuple<GradientCorrection>>::run(K(scheme.config().h), grid, P,
+               std::tuple<GradientCorrection>>::run(K(scheme.config().h), list, P,
                                                     scheme.config().params);
 }
 
 template <class K, bool Corrected, bool Viscous>
-void forces_variant(const Scheme& scheme, Particles& P, const CellGrid& grid) {
+void forces_variant(const Scheme& scheme, Particles& P, const NeighbourList& list) {
   // Walls are fixed: only their density evolves (3.34); their velocity stays zero (no slip).
   GradientPass<Corrected, K, SchemeParams, std::tuple<Continuity, Momentum<Viscous>>,
-               std::tuple<Continuity>>::run(K(scheme.config().h), grid, P, scheme.config().params);
+               std::tuple<Continuity>>::run(K(scheme.config().h), list, P, scheme.config().params);
 }
 
 }  // namespace
@@ -98,8 +98,8 @@ FieldSet Scheme::fields() const {
   return f;
 }
 
-void Scheme::kernel_sums(Particles& P, const CellGrid& grid, bool filter_now) const {
-  sums_(*this, P, grid, filter_now && config_.density_filter);
+void Scheme::kernel_sums(Particles& P, const NeighbourList& list, bool filter_now) const {
+  sums_(*this, P, list, filter_now && config_.density_filter);
   if (filter_now && config_.density_filter) P.rho.swap(P.rho_filtered);
 }
 
@@ -113,20 +113,20 @@ void Scheme::pressure(Particles& P) const {
   }
 }
 
-void Scheme::gradient_correction(Particles& P, const CellGrid& grid) const {
-  if (config_.gradient_correction) correction_(*this, P, grid);
+void Scheme::gradient_correction(Particles& P, const NeighbourList& list) const {
+  if (config_.gradient_correction) correction_(*this, P, list);
 }
 
-void Scheme::forces(Particles& P, const CellGrid& grid) const { forces_(*this, P, grid); }
+void Scheme::forces(Particles& P, const NeighbourList& list) const { forces_(*this, P, list); }
 
-EvaluationSummary Scheme::evaluate(Particles& P, const CellGrid& grid, bool filter_now) const {
+EvaluationSummary Scheme::evaluate(Particles& P, const NeighbourList& list, bool filter_now) const {
   EvaluationSummary summary;
-  kernel_sums(P, grid, filter_now);
+  kernel_sums(P, list, filter_now);
   if (config_.free_surface)
     summary.free_surface_particles = detect_free_surface(P, config_.free_surface_threshold);
   pressure(P);
-  gradient_correction(P, grid);
-  forces(P, grid);
+  gradient_correction(P, list);
+  forces(P, list);
   return summary;
 }
 

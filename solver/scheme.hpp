@@ -3,7 +3,7 @@
 // at construction, onto one compiled variant: the pair loops of a run hold only its active terms.
 #include <cstddef>
 
-#include "solver/cell_grid.hpp"
+#include "solver/neighbour_list.hpp"
 #include "solver/equation_of_state.hpp"
 #include "solver/kernel.hpp"
 #include "solver/particles.hpp"
@@ -34,23 +34,27 @@ class Scheme {
   const SchemeConfig& config() const { return config_; }
   const TaitEquationOfState& eos() const { return eos_; }
   double support() const { return support_; }
+  // Neighbour lists reach a skin of 0.1 h beyond the support, so that one list serves both
+  // evaluations of a step (the step rebuilds them at its half step if a particle outran the skin).
+  static constexpr double kSkinOverH = 0.1;
+  double list_radius() const { return support_ + kSkinOverH * config_.h; }
   // The fields the particles must carry for this scheme.
   FieldSet fields() const;
 
   // One evaluation of the right-hand side at the particles' current state: number density and
   // kernel sums, the density filter (when `filter_now`, replacing rho in place), free-surface
   // detection, pressure (3.33), gradient correction, then continuity and momentum rates.
-  EvaluationSummary evaluate(Particles& P, const CellGrid& grid, bool filter_now) const;
+  EvaluationSummary evaluate(Particles& P, const NeighbourList& list, bool filter_now) const;
 
   // The variant's parts, also callable alone (tests, benchmarks).
-  void kernel_sums(Particles& P, const CellGrid& grid, bool filter_now) const;
+  void kernel_sums(Particles& P, const NeighbourList& list, bool filter_now) const;
   void pressure(Particles& P) const;  // p and p / psi^2 from rho and psi
-  void gradient_correction(Particles& P, const CellGrid& grid) const;
-  void forces(Particles& P, const CellGrid& grid) const;  // (3.34) and (3.35)
+  void gradient_correction(Particles& P, const NeighbourList& list) const;
+  void forces(Particles& P, const NeighbourList& list) const;  // (3.34) and (3.35)
 
  private:
-  using SumFn = void (*)(const Scheme&, Particles&, const CellGrid&, bool);
-  using PassFn = void (*)(const Scheme&, Particles&, const CellGrid&);
+  using SumFn = void (*)(const Scheme&, Particles&, const NeighbourList&, bool);
+  using PassFn = void (*)(const Scheme&, Particles&, const NeighbourList&);
   SchemeConfig config_;
   TaitEquationOfState eos_;
   double support_;

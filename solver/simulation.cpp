@@ -66,30 +66,34 @@ Simulation::Simulation(const Scene& scene, Particles initial, const Box& domain)
       P_(std::move(initial)),
       domain_(domain) {
   P_.allocate_scratch(scheme_.fields());
-  grid_ = CellGrid(domain_, scheme_.support());
-  grid_.sort(P_);
+  grid_ = CellGrid(domain_, scheme_.list_radius());
+  update_neighbours();
   corrections_.free_surface_epsilon =
       scene_.scheme.free_surface_correction ? scene_.scheme.free_surface_epsilon : 0.0;
   corrections_.shifting = scene_.scheme.shifting;
   // Rates at t = 0, so that the first step and its dt see the initial state.
-  scheme_.evaluate(P_, grid_, false);
+  scheme_.evaluate(P_, list_, false);
   initial_dt_ = stable_dt();
 }
 
+void Simulation::update_neighbours(bool mid_step) {
+  grid_.sort(P_, mid_step);
+  list_.build(P_, grid_, scheme_.list_radius());
+}
+
 double Simulation::stable_dt() const {
-  double umax = 0.0, amax = 0.0;
+  double umax = 0.0;
   const auto n = static_cast<std::int64_t>(P_.size());
-#pragma omp parallel for reduction(max : umax, amax) schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (P_.phase[i] != kFluid) continue;
-    umax = std::max(umax, std::hypot(P_.vx[i], P_.vy[i]));
-    amax = std::max(amax, std::hypot(P_.ax[i], P_.ay[i]));
-  }
+#pragma omp parallel for reduction(max : umax) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i)
+    if (P_.phase[i] == kFluid) umax = std::max(umax, std::hypot(P_.vx[i], P_.vy[i]));
   // (3.45): dt = CFL h / (c0 + max |u|).
   double dt = scene_.scheme.cfl * h_ / (eos_.c0 + umax);
   if (scene_.scheme.viscosity && scene_.fluid.viscosity > 0.0)
     dt = std::min(dt, 0.125 * h_ * h_ / scene_.fluid.viscosity);
-  if (amax > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h_ / amax));
+  // Body force: 0.25 sqrt(h / |g|) (Monaghan's force criterion with the body force only).
+  const double g = std::abs(scene_.gravity);
+  if (g > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h_ / g));
   return dt;
 }
 
@@ -99,13 +103,19 @@ Health Simulation::step() {
   const bool filter_now = scene_.scheme.density_filter_interval > 0 &&
                           (steps_ + 1) % scene_.scheme.density_filter_interval == 0;
   if (steps_ > 0) {
-    grid_.sort(P_);
-    scheme_.evaluate(P_, grid_, filter_now);
+    update_neighbours();
+    scheme_.evaluate(P_, list_, filter_now);
   }
   const double dt = stable_dt();
   store_step_start(P_);
-  predictor_half_step(P_, dt, corrections_);
-  scheme_.evaluate(P_, grid_, filter_now);
+  // Two particles that each moved less than half the skin cannot have come within the support
+  // unseen; otherwise the half-step evaluation gets lists of its own.
+  const double moved = predictor_half_step(P_, dt, corrections_);
+  if (2.0 * moved > Scheme::kSkinOverH * h_) {
+    update_neighbours(true);
+    ++mid_step_rebuilds_;
+  }
+  scheme_.evaluate(P_, list_, filter_now);
   corrector_full_step(P_, dt, corrections_);
   time_ += dt;
   last_dt_ = dt;
@@ -213,14 +223,10 @@ std::uint64_t Simulation::count_pairs() const {
 #pragma omp parallel for reduction(+ : pairs) schedule(static)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::uint32_t>(ii);
-    IndexRange ranges[3];
-    const int nr = grid_.neighbour_ranges_of(i, ranges);
-    for (int k = 0; k < nr; ++k)
-      for (std::uint32_t j = ranges[k].begin; j < ranges[k].end; ++j) {
-        const double dx = P_.x[i] - P_.x[j], dy = P_.y[i] - P_.y[j];
-        const double r2 = dx * dx + dy * dy;
-        pairs += (j != i && r2 < s2) ? 1u : 0u;
-      }
+    for (const std::uint32_t* it = list_.begin(i); it != list_.end(i); ++it) {
+      const double dx = P_.x[i] - P_.x[*it], dy = P_.y[i] - P_.y[*it];
+      pairs += dx * dx + dy * dy < s2 ? 1u : 0u;
+    }
   }
   return pairs;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "solver/cell_grid.hpp"
+#include "solver/neighbour_list.hpp"
 #include "solver/particles.hpp"
 #include "solver/scene.hpp"
 #include "solver/scheme.hpp"
@@ -45,6 +46,7 @@ class Simulation {
   Particles& particles() { return P_; }
   const Scheme& scheme() const { return scheme_; }
   const CellGrid& grid() const { return grid_; }
+  const NeighbourList& neighbours() const { return list_; }
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   double last_dt() const { return last_dt_; }
@@ -61,6 +63,11 @@ class Simulation {
   double probe_pressure(double x, double y) const;
   // The largest stable step at the current state: acoustic CFL (3.45), viscous and body-force.
   double stable_dt() const;
+  // Re-sorts the particles into cell order and rebuilds the neighbour lists (mid_step: inside a
+  // step, carrying the step-start state along).
+  void update_neighbours(bool mid_step = false);
+  // Steps in which particles outran the list's skin and the lists were rebuilt at the half step.
+  std::int64_t mid_step_rebuilds() const { return mid_step_rebuilds_; }
   // Pair count of the current neighbour lists (ordered pairs i != j within the support).
   std::uint64_t count_pairs() const;
 
@@ -72,10 +79,11 @@ class Simulation {
   Scheme scheme_;
   Particles P_;
   CellGrid grid_;
+  NeighbourList list_;
   Box domain_;
   CorrectionWeights corrections_;
   double time_ = 0.0, last_dt_ = 0.0, initial_dt_ = 0.0;
-  std::int64_t steps_ = 0;
+  std::int64_t steps_ = 0, mid_step_rebuilds_ = 0;
 };
 
 }  // namespace slamsph

@@ -1,5 +1,7 @@
 #include "solver/time_integration.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace slamsph {
@@ -30,10 +32,11 @@ void store_step_start(Particles& P) {
   }
 }
 
-void predictor_half_step(Particles& P, double dt, const CorrectionWeights& c) {
+double predictor_half_step(Particles& P, double dt, const CorrectionWeights& c) {
   const double half = 0.5 * dt;
   const auto n = static_cast<std::int64_t>(P.size());
-#pragma omp parallel for schedule(static)
+  double move2 = 0.0;
+#pragma omp parallel for reduction(max : move2) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     P.rho[i] = P.rho_n[i] + half * P.drho[i];
     if (P.phase[i] != kFluid) continue;
@@ -47,7 +50,10 @@ void predictor_half_step(Particles& P, double dt, const CorrectionWeights& c) {
       P.x[i] += dt * P.shift_x[i];
       P.y[i] += dt * P.shift_y[i];
     }
+    const double mx = P.x[i] - P.x_n[i], my = P.y[i] - P.y_n[i];
+    move2 = std::max(move2, mx * mx + my * my);
   }
+  return std::sqrt(move2);
 }
 
 void corrector_full_step(Particles& P, double dt, const CorrectionWeights& c) {

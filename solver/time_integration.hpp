@@ -25,7 +25,8 @@ struct CorrectionWeights {
 };
 
 void store_step_start(Particles& P);
-void predictor_half_step(Particles& P, double dt, const CorrectionWeights& c);
+// Returns the largest distance a particle moved from its step-start position.
+double predictor_half_step(Particles& P, double dt, const CorrectionWeights& c);
 void corrector_full_step(Particles& P, double dt, const CorrectionWeights& c);
 
 }  // namespace slamsph

@@ -231,9 +231,9 @@ PressurePeak mlm_peak_numerical(double beta) {
               "mlm_peak_numerical: gsl_min_fminimizer_iterate");
     a = gsl_min_fminimizer_x_lower(minimizer.get());
     b = gsl_min_fminimizer_x_upper(minimizer.get());
-    // A smooth maximum is located in x only to about sqrt(machine epsilon); its value is exact
-    // to round-off well before that.
-    converged = gsl_min_test_interval(a, b, 1e-10, 0.0) == GSL_SUCCESS;
+    // A smooth maximum is located in x only to about sqrt(machine epsilon) (Brent's own
+    // tolerance); its value is exact to round-off well before that.
+    converged = gsl_min_test_interval(a, b, 1e-9, 1e-7) == GSL_SUCCESS;
   }
   if (!converged)
     throw std::runtime_error(fmt::format(

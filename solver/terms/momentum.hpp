@@ -24,7 +24,7 @@ struct Momentum {
     px += pij * q.gx;
     py += pij * q.gy;
     if constexpr (Viscous) {
-      const double Pi = ((ux - P.vx[q.j]) * q.rx + (uy - P.vy[q.j]) * q.ry) / q.r2 * P.volume[q.j];
+      const double Pi = ((ux - P.vx[q.j]) * q.rx + (uy - P.vy[q.j]) * q.ry) * q.inv_r2 * P.volume[q.j];
       vx += Pi * q.gx;
       vy += Pi * q.gy;
     }

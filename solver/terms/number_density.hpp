@@ -15,7 +15,7 @@ struct NumberDensity {
   NumberDensity(const Particles&, std::uint32_t, const SchemeParams&) {}
   void pair(const Particles&, const KernelPair& q) {
     psi += q.w;
-    ++count;
+    count += q.w > 0.0 ? 1u : 0u;  // the list reaches a skin beyond the support
   }
   void store(Particles& P, std::uint32_t i) const {
     P.psi[i] = psi;

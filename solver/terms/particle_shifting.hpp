@@ -19,7 +19,8 @@ struct ParticleShifting {
   ParticleShifting(const Particles&, std::uint32_t, const SchemeParams& s)
       : coefficient(s.shifting_coefficient) {}
   void pair(const Particles&, const KernelPair& q) {
-    if (q.r == 0.0) return;  // self (and coincident particles, which have no direction)
+    // Self and coincident particles have no direction; list entries beyond the support add none.
+    if (q.r == 0.0 || q.w == 0.0) return;
     const double inv_r3 = 1.0 / (q.r * q.r * q.r);
     sx += q.rx * inv_r3;
     sy += q.ry * inv_r3;

@@ -50,13 +50,16 @@ TEST(HarnessNorms, CurveAgainstItselfIsZero) {
   for (auto method : {InterpolationMethod::Linear, InterpolationMethod::Steffen}) {
     const sv::ReferenceCurve ref = sampled(0.0, sv::pi, 101, sine);
     const sv::CurveComparison c = sv::compare_to_reference(ref.x, ref.y, ref, method);
-    // At the nodes both interpolants reproduce the data exactly.
-    EXPECT_EQ(c.l1, 0.0);
-    EXPECT_EQ(c.l2, 0.0);
-    EXPECT_EQ(c.linf, 0.0);
-    EXPECT_EQ(c.rel_l1, 0.0);
-    EXPECT_EQ(c.rel_l2, 0.0);
-    EXPECT_EQ(c.rel_linf, 0.0);
+    // At the nodes both interpolants reproduce the data; the only departure allowed is round-off
+    // at the right end, where GSL evaluates the last interval's polynomial at its far end
+    // (y_lo + (y_hi - y_lo) need not round to y_hi): a few ulps of values of order 1.
+    const double tol = 4e-16;
+    EXPECT_LE(c.l1, tol);
+    EXPECT_LE(c.l2, tol);
+    EXPECT_LE(c.linf, tol);
+    EXPECT_LE(c.rel_l1, tol);
+    EXPECT_LE(c.rel_l2, tol);
+    EXPECT_LE(c.rel_linf, tol);
     EXPECT_EQ(c.n_used, 101u);
     EXPECT_EQ(c.n_dropped_below + c.n_dropped_above, 0u);
     EXPECT_DOUBLE_EQ(c.overlap_min, 0.0);
@@ -115,7 +118,11 @@ TEST(HarnessNorms, SineWithKnownPerturbationHasAnalyticNorms) {
   EXPECT_NEAR(c.l2, a * std::sqrt((N - 1.0) / (2.0 * N)), interp_tol);
   EXPECT_NEAR(c.l2, a / std::sqrt(2.0), a * 1e-3);  // the N -> infinity limit, O(1/N) away
   EXPECT_NEAR(c.linf, a, interp_tol);
-  EXPECT_NEAR(c.x_at_linf, sv::pi / 4.0, 1e-12);
+  // |sin 2x| = 1 at two nodes, pi/4 and 3pi/4; which one carries the maximum is decided by
+  // round-off and interpolation error, so either is right.
+  EXPECT_TRUE(std::fabs(c.x_at_linf - sv::pi / 4.0) < 1e-12 ||
+              std::fabs(c.x_at_linf - 3.0 * sv::pi / 4.0) < 1e-12)
+      << c.x_at_linf;
   EXPECT_NEAR(c.l1, a * 2.0 / sv::pi, a * 2e-3);  // midpoint-like sum of |sin 2x|: O(1/N)
   // Relative L2: the reference's RMS on the same nodes is sqrt((N-1)/(2N)) as well (sum sin^2 x_k
   // = (N-1)/2), so rel_L2 = a to the interpolation tolerance.

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "solver/cell_grid.hpp"
+#include "solver/neighbour_list.hpp"
 
 using namespace slamsph;
 
@@ -81,4 +82,26 @@ TEST(CellGrid, SortKeepsEveryParticleAndOrdersByCell) {
     cells.push_back(static_cast<std::uint32_t>(g.cell_y(P.y[i]) * g.nx() + g.cell_x(P.x[i])));
   }
   EXPECT_TRUE(std::is_sorted(cells.begin(), cells.end()));
+}
+
+TEST(NeighbourList, HoldsExactlyThePairsWithinItsRadius) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Particles P;
+  for (int k = 0; k < 1500; ++k) P.add(u(rng), u(rng), 1000.0, Phase::Fluid);
+  for (int k = 0; k < 2; ++k) P.add(0.5, 0.5, 1000.0, Phase::Fluid);  // coincident pair
+  const double radius = 0.06;
+  CellGrid g(Box{0, 0, 1, 1}, radius);
+  g.sort(P);
+  NeighbourList list;
+  list.build(P, g, radius);
+  std::size_t total = 0;
+  for (std::uint32_t i = 0; i < P.size(); ++i) {
+    std::set<std::uint32_t> from_list(list.begin(i), list.end(i));
+    EXPECT_EQ(from_list.size(), static_cast<std::size_t>(list.end(i) - list.begin(i)));
+    const auto brute = brute_force_neighbours(P, i, radius);
+    EXPECT_EQ(from_list, std::set<std::uint32_t>(brute.begin(), brute.end())) << "particle " << i;
+    total += brute.size();
+  }
+  EXPECT_EQ(list.pairs(), total);
 }

@@ -328,12 +328,15 @@ TEST_F(RunFile, XdmfDescribesEverySnapshot) {
   EXPECT_NE(xmf.find("<Xdmf"), std::string::npos);
   EXPECT_NE(xmf.find("CollectionType=\"Temporal\""), std::string::npos);
   EXPECT_EQ(count(xmf, "TopologyType=\"Polyvertex\""), 2u);
-  EXPECT_EQ(count(xmf, "GeometryType=\"X_Y\""), 2u);
+  EXPECT_EQ(count(xmf, "GeometryType=\"XY\""), 2u);
+  EXPECT_NE(xmf.find("Dimensions=\"6 2\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+                     "case.h5:/xdmf/xy_000001</DataItem>"),
+            std::string::npos);
   EXPECT_NE(xmf.find("NumberOfElements=\"4\""), std::string::npos);
   EXPECT_NE(xmf.find("NumberOfElements=\"6\""), std::string::npos);
-  EXPECT_NE(xmf.find(">case.h5:/snapshots/000000/x</DataItem>"), std::string::npos);
-  EXPECT_NE(xmf.find(">case.h5:/snapshots/000000/y</DataItem>"), std::string::npos);
-  EXPECT_NE(xmf.find(">case.h5:/snapshots/000001/x</DataItem>"), std::string::npos);
+  EXPECT_NE(xmf.find(">case.h5:/snapshots/000000/vx</DataItem>"), std::string::npos);
+  EXPECT_NE(xmf.find(">case.h5:/snapshots/000000/rho</DataItem>"), std::string::npos);
+  EXPECT_NE(xmf.find(">case.h5:/snapshots/000001/vy</DataItem>"), std::string::npos);
   EXPECT_NE(xmf.find(">case.h5:/snapshots/000001/id</DataItem>"), std::string::npos);
   EXPECT_NE(xmf.find("<Time Value=\"0.02\"/>"), std::string::npos);
   EXPECT_EQ(xmf.find(dir_), std::string::npos) << "the .xmf must refer to the .h5 relatively";
@@ -355,6 +358,17 @@ TEST_F(RunFile, XdmfDescribesEverySnapshot) {
   EXPECT_GE(H5Dread(conn, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, index.data()), 0);
   EXPECT_EQ(index, (std::vector<std::int32_t>{0, 1, 2, 3, 4, 5}));
   H5Dclose(conn);
+
+  // The geometry array is the snapshot's x and y, interleaved.
+  const hid_t xy = H5Dopen2(h5, "/xdmf/xy_000001", H5P_DEFAULT);
+  ASSERT_GE(xy, 0);
+  std::vector<double> coordinates(12, -1.0);
+  EXPECT_GE(H5Dread(xy, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, coordinates.data()), 0);
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(coordinates[2 * i], second.x[i]) << i;
+    EXPECT_EQ(coordinates[2 * i + 1], second.y[i]) << i;
+  }
+  H5Dclose(xy);
   H5Fclose(h5);
 }
 

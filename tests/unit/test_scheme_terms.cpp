@@ -7,6 +7,7 @@
 #include "lattice.hpp"
 #include "solver/equation_of_state.hpp"
 #include "solver/kernel.hpp"
+#include "solver/neighbour_list.hpp"
 #include "solver/scheme.hpp"
 
 using namespace slamsph;
@@ -47,10 +48,12 @@ TEST(GradientCorrection, ReproducesLinearFieldsOnPerturbedParticles) {
   SchemeConfig c = quintic_config(dx);
   const Scheme scheme(c, kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(lattice_box(n, dx), scheme.support());
+  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
   grid.sort(P);
-  scheme.kernel_sums(P, grid, false);
-  scheme.gradient_correction(P, grid);
+  NeighbourList list;
+  list.build(P, grid, scheme.list_radius());
+  scheme.kernel_sums(P, list, false);
+  scheme.gradient_correction(P, list);
 
   // f = 3 + 2 x - 5 y: the corrected difference gradient sum_j V_j (f_j - f_i) L_i grad W_ij
   // equals (2, -5) exactly, up to round-off, wherever L_i is the inverse (not the guarded I).
@@ -59,13 +62,11 @@ TEST(GradientCorrection, ReproducesLinearFieldsOnPerturbedParticles) {
   int checked = 0;
   for (std::uint32_t i = 0; i < P.size(); ++i) {
     double gx = 0, gy = 0;
-    IndexRange ranges[3];
-    const int nr = grid.neighbour_ranges_of(i, ranges);
-    for (int r = 0; r < nr; ++r)
-      for (std::uint32_t j = ranges[r].begin; j < ranges[r].end; ++j) {
+    for (const std::uint32_t* it = list.begin(i); it != list.end(i); ++it) {
+        const std::uint32_t j = *it;
         const double rx = P.x[i] - P.x[j], ry = P.y[i] - P.y[j];
         const double d = std::hypot(rx, ry);
-        if (j == i || d >= k.support) continue;
+        if (d >= k.support) continue;
         const double wx = k.F(d) * rx, wy = k.F(d) * ry;
         const double cx = P.L00[i] * wx + P.L01[i] * wy, cy = P.L10[i] * wx + P.L11[i] * wy;
         const double df = f(P.x[j], P.y[j]) - f(P.x[i], P.y[i]);
@@ -89,10 +90,12 @@ TEST(GradientCorrection, GuardKeepsIsolatedParticlesUncorrected) {
   P.add(0.51, 0.5, 1000.0, Phase::Fluid);  // a pair: M has rank one
   const Scheme scheme(quintic_config(0.01), kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(Box{0, 0, 1, 1}, scheme.support());
+  CellGrid grid(Box{0, 0, 1, 1}, scheme.list_radius());
   grid.sort(P);
-  scheme.kernel_sums(P, grid, false);
-  scheme.gradient_correction(P, grid);
+  NeighbourList list;
+  list.build(P, grid, scheme.list_radius());
+  scheme.kernel_sums(P, list, false);
+  scheme.gradient_correction(P, list);
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(P.L00[i], 1.0);
     EXPECT_EQ(P.L01[i], 0.0);
@@ -109,9 +112,11 @@ TEST(DensityFilter, KeepsAConstantField) {
   for (double& r : P.rho) r = 1012.5;
   const Scheme scheme(quintic_config(dx), kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(lattice_box(n, dx), scheme.support());
+  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
   grid.sort(P);
-  scheme.kernel_sums(P, grid, true);
+  NeighbourList list;
+  list.build(P, grid, scheme.list_radius());
+  scheme.kernel_sums(P, list, true);
   // (3.39) is a Shepard average: exact for a constant, edges and disorder included.
   for (double r : P.rho) EXPECT_NEAR(r, 1012.5, 1e-10);
 }
@@ -125,8 +130,10 @@ TEST(DensityFilter, SmoothsANoisyField) {
   for (double& r : P.rho) r = 1000.0 + u(rng);
   const Scheme scheme(quintic_config(dx), kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(lattice_box(n, dx), scheme.support());
+  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
   grid.sort(P);
+  NeighbourList list;
+  list.build(P, grid, scheme.list_radius());
   auto variance = [&] {
     double s = 0, s2 = 0;
     for (double r : P.rho) s += r, s2 += r * r;
@@ -135,7 +142,7 @@ TEST(DensityFilter, SmoothsANoisyField) {
     return s2 / N - m * m;
   };
   const double before = variance();
-  scheme.kernel_sums(P, grid, true);
+  scheme.kernel_sums(P, list, true);
   // Averaging over ~44 neighbours with weights W divides the variance of white noise by about
   // sum(W^2)/(sum W)^2 ~ 1/15 on this lattice; asserting a factor 5 leaves room for edge particles.
   EXPECT_LT(variance(), before / 5.0);
@@ -151,9 +158,11 @@ TEST(ParticleShifting, ZeroOnAPerfectLattice) {
   for (std::size_t i = 0; i < P.size(); ++i) P.vx[i] = u(rng), P.vy[i] = u(rng);
   const Scheme scheme(quintic_config(dx), kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(lattice_box(n, dx), scheme.support());
+  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
   grid.sort(P);
-  scheme.kernel_sums(P, grid, false);
+  NeighbourList list;
+  list.build(P, grid, scheme.list_radius());
+  scheme.kernel_sums(P, list, false);
   const double support = scheme.support();
   int interior_count = 0;
   double edge_max = 0.0;
@@ -184,9 +193,11 @@ TEST(ParticleShifting, PushesACrowdedParticleAway) {
   for (std::size_t i = 0; i < P.size(); ++i) P.vx[i] = (i % 2) ? 0.1 : -0.1;
   const Scheme scheme(quintic_config(dx), kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(lattice_box(n, dx), scheme.support());
+  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
   grid.sort(P);
-  scheme.kernel_sums(P, grid, false);
+  NeighbourList list;
+  list.build(P, grid, scheme.list_radius());
+  scheme.kernel_sums(P, list, false);
   for (std::size_t i = 0; i < P.size(); ++i)
     if (P.id[i] == c) {
       EXPECT_LT(P.shift_x[i], 0.0);
