@@ -55,7 +55,11 @@ struct SchemeOptions {
   double free_surface_threshold = 0.65;  // fraction of the largest neighbour count
   double free_surface_epsilon = 0.05;    // epsilon of (3.40), thesis range 0.05-0.10
   bool shifting = true;                  // (3.41-3.43)
-  double shifting_coefficient = 1.0;     // scales (3.41); 1 is the thesis' form
+  // Scales (3.41). The thesis prints no coefficient (C = 1); Xu et al. (2009, J. Comput. Phys.
+  // 228) use C = 0.01-0.1 with the maximum speed in place of |delta u|. With C = 1 a still tank's
+  // kinetic energy grows without bound (1.0 m x 0.5 m, dx = 20 mm, 1 s: 14 J/m against 0.29 J/m
+  // without shifting; C = 0.1: 4.0, C = 0.03: 0.48, C = 0.01: 0.30), so the default is 0.01.
+  double shifting_coefficient = 0.01;
   bool viscosity = true;                 // viscous term of (3.35) with (3.36)
   double cfl = 0.1;                      // acoustic CFL of (3.45)
 };

@@ -15,3 +15,30 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/harness/CMakeLists.txt)
   add_subdirectory(harness)
 endif()
+
+# The command line on bad input and on a run that goes bad: exit status, a one-line message naming
+# the key, nothing written for input errors, a run file marked failed for a diagnosed run.
+set(SLAMSPH_CLI_EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.sh)
+set(SLAMSPH_CLI_CASES ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases)
+set(SLAMSPH_TANK ${CMAKE_SOURCE_DIR}/cases/still_water_tank.toml)
+function(slamsph_cli_failure name status text)
+  add_test(NAME cli.${name}
+           COMMAND ${SLAMSPH_CLI_EXPECT} $<TARGET_FILE:slamsph> ${status} ${text} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS "unit;cli" TIMEOUT 300)
+endfunction()
+slamsph_cli_failure(missing_file 2 "cannot open case file" -- run ${SLAMSPH_CLI_CASES}/absent.toml)
+slamsph_cli_failure(syntax_error 2 "TOML syntax error at line 4" -- run ${SLAMSPH_CLI_CASES}/syntax_error.toml)
+slamsph_cli_failure(unknown_key 2 "geometry.tank_widht: unknown key" -- run ${SLAMSPH_CLI_CASES}/unknown_key.toml)
+slamsph_cli_failure(wrong_type 2 "geometry.dx: expected a number" -- run ${SLAMSPH_CLI_CASES}/wrong_type.toml)
+slamsph_cli_failure(depth_exceeds_tank 2 "geometry.water_depth" -- run ${SLAMSPH_CLI_CASES}/deep_water.toml)
+slamsph_cli_failure(negative_dx 2 "geometry.dx: expected a positive" -- run ${SLAMSPH_TANK} --set geometry.dx=-0.01)
+slamsph_cli_failure(zero_dx 2 "geometry.dx: expected a positive" -- run ${SLAMSPH_TANK} --set geometry.dx=0)
+slamsph_cli_failure(unknown_kernel 2 "scheme.kernel: unknown kernel" -- run ${SLAMSPH_TANK} --set scheme.kernel=sextic)
+slamsph_cli_failure(unknown_override 2 "scheme.cfll: unknown key" -- run ${SLAMSPH_TANK} --set scheme.cfll=0.2)
+slamsph_cli_failure(malformed_override 2 "expected key=value" -- run ${SLAMSPH_TANK} --set scheme.cfl)
+# An acoustic CFL of 5 on a small tank: the run must stop with a named diagnosis, exit 1, and
+# leave a run file that says failed.
+slamsph_cli_failure(unstable_cfl 1 "run stopped" --written -- run ${SLAMSPH_TANK}
+  --set scheme.cfl=5 --set geometry.dx=0.05 --set geometry.tank_width=1.0
+  --set geometry.tank_height=1.0 --set geometry.water_depth=0.5 --set run.end_time=5.0
+  --set output.snapshot_interval=0.5 --set probes=[])

@@ -2,7 +2,7 @@
 // Particle shifting, thesis (3.41-3.43):
 //   delta r_i = C sum_j (r_ij / |r_ij|^3) r0^2 u_cff dt,  r0 = (1/N) sum_j |r_ij|,  u_cff = |delta u_i|
 // with r_ij = r_i - r_j (the shift pushes a particle away from crowded neighbours) and delta u_i of
-// (3.40). C = 1 is the thesis' form. This term stores delta r_i / dt; the integrator multiplies by
+// (3.40). C = 1 is the thesis' literal form; the default is 0.01 (see SchemeOptions). This term stores delta r_i / dt; the integrator multiplies by
 // the step. Only fluid particles shift. It must follow VelocityAverage in a pass, whose store()
 // writes the delta u it reads.
 #include <cmath>
