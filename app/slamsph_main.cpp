@@ -3,6 +3,7 @@
 // 2 bad input (nothing written).
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -11,6 +12,11 @@
 #include "solver/run_file.hpp"
 #include "solver/scene.hpp"
 #include "solver/version.hpp"
+#ifdef SLAMSPH_HAVE_VERIFICATION
+#include <filesystem>
+
+#include "verification/suite_results.hpp"
+#endif
 
 namespace {
 
@@ -43,6 +49,47 @@ int run_command(const std::string& case_file, const std::vector<std::string>& se
   }
 }
 
+#ifdef SLAMSPH_HAVE_VERIFICATION
+// Renders the results files that the verification suites wrote (ctest writes them under the
+// build's results/ directory) into Markdown and HTML reports with plots.
+int report_command(std::vector<std::string> suites, const std::string& results_dir,
+                   const std::string& out_dir) {
+  namespace fs = std::filesystem;
+  namespace v = slamsph::verification;
+  if (suites.empty()) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(results_dir, ec)) {
+      const std::string name = e.path().filename().string();
+      const std::string tail = ".results.toml";
+      if (name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0)
+        suites.push_back(name.substr(0, name.size() - tail.size()));
+    }
+    std::sort(suites.begin(), suites.end());
+    if (suites.empty()) {
+      std::cerr << "slamsph: error: no results files (*.results.toml) in " << results_dir
+                << "; run the suites first (ctest -L verification)\n";
+      return 2;
+    }
+  }
+  int status = 0;
+  for (const auto& suite : suites) {
+    const fs::path file = fs::path(results_dir) / (suite + ".results.toml");
+    try {
+      const v::SuiteResults results = v::read_suite_results(file);
+      v::write_report(results, out_dir);
+      std::size_t passed = 0;
+      for (const auto& verdict : results.verdicts) passed += verdict.passed;
+      std::cout << "report: " << (fs::path(out_dir) / (suite + ".md")).string() << " ("
+                << passed << " of " << results.verdicts.size() << " checks pass)\n";
+    } catch (const std::exception& e) {
+      std::cerr << "slamsph: error: " << e.what() << "\n";
+      status = 2;
+    }
+  }
+  return status;
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -63,11 +110,24 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--quiet", quiet, "No progress lines");
 
+#ifdef SLAMSPH_HAVE_VERIFICATION
+  auto* report = app.add_subcommand("report", "Write Markdown/HTML reports with plots from suite results");
+  std::vector<std::string> suites;
+  std::string results_dir = SLAMSPH_DEFAULT_RESULTS_DIR, reports_dir = SLAMSPH_DEFAULT_REPORTS_DIR;
+  report->add_option("suites", suites, "Suites to report (default: every results file found)");
+  report->add_option("--results", results_dir, "Directory of <suite>.results.toml files")
+      ->capture_default_str();
+  report->add_option("--out", reports_dir, "Where the reports go")->capture_default_str();
+#endif
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (*run) return run_command(case_file, sets, out, threads, quiet);
+#ifdef SLAMSPH_HAVE_VERIFICATION
+  if (*report) return report_command(suites, results_dir, reports_dir);
+#endif
   return 2;
 }

@@ -19,6 +19,14 @@ void Particles::add(double px, double py, double density, Phase ph) {
   id.push_back(static_cast<std::uint32_t>(id.size()));
 }
 
+void Particles::add_body(double px, double py, double bx, double by, double density) {
+  body_x.resize(size(), 0.0);
+  body_y.resize(size(), 0.0);
+  add(px, py, density, Phase::Solid);
+  body_x.push_back(bx);
+  body_y.push_back(by);
+}
+
 namespace {
 template <class T>
 void size_if(std::vector<T>& v, bool needed, std::size_t n) {
@@ -57,6 +65,12 @@ void Particles::allocate_scratch(const FieldSet& f) {
 void Particles::permute(const std::vector<std::uint32_t>& order, bool mid_step) {
   std::vector<double> td;
   for (auto* v : {&x, &y, &vx, &vy, &rho}) apply_order(*v, order, td);
+  if (!body_x.empty()) {
+    body_x.resize(size(), 0.0);  // particles added after the body carry no offset
+    body_y.resize(size(), 0.0);
+    apply_order(body_x, order, td);
+    apply_order(body_y, order, td);
+  }
   std::vector<std::uint8_t> t8;
   apply_order(phase, order, t8);
   if (!free_surface.empty()) apply_order(free_surface, order, t8);

@@ -23,6 +23,9 @@ struct Particles {
   std::vector<double> x, y, vx, vy, rho;
   std::vector<std::uint8_t> phase;
   std::vector<std::uint32_t> id;  // creation index: survives re-sorting
+  // Body-frame position of each particle of a rigid body (zero for the others); empty in scenes
+  // without a body.
+  std::vector<double> body_x, body_y;
 
   // Always used by the scheme: values at the start of a step (predictor-corrector), rates, and
   // per-particle quantities of the current evaluation.
@@ -47,6 +50,8 @@ struct Particles {
   std::size_t count(Phase ph) const;
   // Appends one particle with zero velocity.
   void add(double px, double py, double density, Phase ph);
+  // Appends a particle of the rigid body at body-frame position (bx, by), placed at (px, py).
+  void add_body(double px, double py, double bx, double by, double density);
   // Sizes every always-used array and the optional ones of `f`; frees those `f` does not need.
   void allocate_scratch(const FieldSet& f);
   // Reorders the particles by `order` (new index k takes old index order[k]): the persistent state

@@ -103,6 +103,26 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   std::vector<std::string> columns{"time", "dt", "kinetic_energy", "fluid_mass",
                                    "max_density_deviation", "max_speed", "free_surface_particles"};
   for (const auto& probe : scene.probes) columns.push_back("probe_" + probe.name);
+  const std::size_t body_column = columns.size();
+  if (sim.body()) {
+    // The keel's height above the still surface, its vertical velocity, the fluid force on the
+    // body, and each face sensor's pressure with its Shepard weight (about 1/2 with full fluid
+    // support on one side of a flat face, less where the support is cut off).
+    for (const char* c : {"body_z", "body_vy", "body_force_x", "body_force_y"}) columns.push_back(c);
+    for (std::size_t k = 0; k < sim.body()->sensors.size(); ++k) {
+      columns.push_back("sensor_" + std::to_string(k));
+      columns.push_back("sensor_" + std::to_string(k) + "_weight");
+    }
+    const auto& sensors = sim.body()->sensors;
+    std::vector<double> arcs;
+    for (const auto& s : sensors) arcs.push_back(s.arc);
+    std::ostringstream a;
+    a.precision(17);
+    for (std::size_t k = 0; k < arcs.size(); ++k) a << (k ? "," : "") << arcs[k];
+    file.set_attribute("sensor_arc_lengths", a.str());
+    file.set_attribute("still_surface_y", sim.surface());
+    file.set_attribute("contact_delay_s", scene.contact_delay());
+  }
   file.define_series(columns);
   std::vector<double> row(columns.size());
   auto record = [&] {
@@ -117,15 +137,28 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     row[6] = static_cast<double>(d.free_surface_particles);
     for (std::size_t k = 0; k < scene.probes.size(); ++k)
       row[7 + k] = sim.probe_pressure(scene.probes[k].x, scene.probes[k].y);
+    if (const Body* b = sim.body()) {
+      std::size_t c = body_column;
+      row[c++] = b->state.y - sim.surface();
+      row[c++] = b->state.vy;
+      row[c++] = b->force_x;
+      row[c++] = b->force_y;
+      for (const ProbeReading& r : sim.sensor_readings()) {
+        row[c++] = r.pressure;
+        row[c++] = r.weight;
+      }
+    }
     file.append_series(row);
   };
 
   record();
+  const double start = sim.time();  // negative when the wedge starts above the water
   double next_snapshot = 0.0;
   const double snap_dt = scene.output.snapshot_interval;
   if (snap_dt > 0.0) {
     snapshot(file, sim);
-    next_snapshot = snap_dt;
+    // Snapshots at whole multiples of the interval, counted from the contact.
+    next_snapshot = (std::floor(start / snap_dt + 1e-9) + 1.0) * snap_dt;
   }
 
   Health health;
@@ -145,7 +178,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
       std::ostringstream o;
       o << std::fixed << std::setprecision(4) << "t = " << sim.time() << " / " << end << " s  step "
         << sim.steps() << "  dt " << std::scientific << std::setprecision(2) << sim.last_dt()
-        << " s  ETA " << format_duration(w * (end - sim.time()) / sim.time()) << "  "
+        << " s  ETA " << format_duration(w * (end - sim.time()) / (sim.time() - start)) << "  "
         << std::fixed << std::setprecision(3) << rate / 1e6 << " M particle-steps/s\n";
       *options.progress << o.str() << std::flush;
     }

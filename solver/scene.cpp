@@ -176,15 +176,25 @@ std::string kernel_names() {
   return join(names);
 }
 
+const char* motion_name(MotionKind k) {
+  switch (k) {
+    case MotionKind::ConstantVelocity: return "constant_velocity";
+    case MotionKind::ConstantAcceleration: return "constant_acceleration";
+  }
+  return "constant_velocity";
+}
+
 const char* kind_name(SceneKind k) {
   switch (k) {
     case SceneKind::Tank: return "tank";
+    case SceneKind::Wedge: return "wedge";
   }
   return "tank";
 }
 
 std::optional<SceneKind> kind_from_string(const std::string& s) {
   if (s == "tank") return SceneKind::Tank;
+  if (s == "wedge") return SceneKind::Wedge;
   return std::nullopt;
 }
 
@@ -404,6 +414,63 @@ void read_tank_geometry(Section& g, Scene& s) {
   g.number("tank_height", s.tank.height, "a positive number of metres", positive);
   g.number("water_depth", s.tank.water_depth, "a positive number of metres", positive);
   g.integer("wall_layers", s.tank.wall_layers, "an integer >= 1", [](int n) { return n >= 1; });
+}
+
+// [wedge], [motion] and [sensors] of a wedge scene.
+void read_wedge(Section& root, Scene& s, Loader& L) {
+  {
+    Section w = root.table("wedge");
+    WedgeGeometry& g = s.wedge;
+    w.number("deadrise_deg", g.deadrise_deg, "a deadrise angle in degrees, 0 < angle < 90",
+             [](double x) { return x > 0.0 && x < 90.0; });
+    w.number("breadth", g.breadth, "a positive number of metres", positive);
+    w.number("height", g.height, "a positive number of metres", positive);
+    w.number("keel_x", g.keel_x, "a position in metres >= 0 (default: the tank's centre)",
+             non_negative);
+    w.number("drop_height", g.drop_height, "a height of the keel above the water >= 0 in metres",
+             non_negative);
+    w.integer("layers", g.layers, "an integer >= 0 (0 = a filled body)", [](int n) { return n >= 0; });
+  }
+  {
+    Section m = root.table("motion");
+    std::string kind = motion_name(s.motion.kind);
+    if (m.string("kind", kind)) {
+      if (kind == "constant_velocity")
+        s.motion.kind = MotionKind::ConstantVelocity;
+      else if (kind == "constant_acceleration")
+        s.motion.kind = MotionKind::ConstantAcceleration;
+      else
+        L.fail(m.key_name("kind"), "unknown motion " + quote(kind) +
+                                       "; expected one of constant_velocity, constant_acceleration");
+    }
+    m.number("velocity", s.motion.velocity, "a downward speed >= 0 in m/s", non_negative);
+    m.number("acceleration", s.motion.acceleration, "a downward acceleration in m/s^2", any_finite);
+  }
+  {
+    Section t = root.table("sensors");
+    t.integer("count", s.sensors.count, "an integer >= 1", [](int n) { return n >= 1; });
+    t.number("offset", s.sensors.offset, "a distance from the face >= 0 in units of dx",
+             non_negative);
+  }
+}
+
+void check_wedge(Scene& s, Loader& L) {
+  const WedgeGeometry& w = s.wedge;
+  const double half = 0.5 * w.breadth;
+  const double keel = s.wedge_keel_x();
+  if (keel - half < 0.0 || keel + half > s.tank.width)
+    L.fail(w.keel_x >= 0.0 ? "wedge.keel_x" : "wedge.breadth",
+           "expected the wedge (breadth " + show(w.breadth) + " m, keel at x = " + show(keel) +
+               " m) to fit inside the tank width " + show(s.tank.width) + " m");
+  if (w.height < 2.0 * s.dx)
+    L.fail("wedge.height", "expected a wedge at least 2 dx high, got " + show(w.height));
+  if (s.motion.kind == MotionKind::ConstantVelocity && !(s.motion.velocity > 0.0))
+    L.fail("motion.velocity", "expected a positive entry speed for constant_velocity, got " +
+                                  show(s.motion.velocity));
+  if (s.motion.kind == MotionKind::ConstantAcceleration && w.drop_height > 0.0 &&
+      !(s.motion.velocity > 0.0 || s.motion.acceleration > 0.0))
+    L.fail("motion.acceleration", "expected a downward acceleration or speed that brings the "
+                                  "wedge down to the water, got " + show(s.motion.acceleration));
 }
 
 void read_physics(Section& root, Scene& s) {
@@ -647,7 +714,8 @@ Scene read_document(Value doc, const std::string& path, const std::vector<std::s
     if (t.string("kind", kind)) {
       const auto k = kind_from_string(kind);
       // Which tables exist depends on the kind, so an unknown kind is reported at once.
-      if (!k) throw L.error("scene.kind", "unknown scene kind " + quote(kind) + "; expected one of tank");
+      if (!k)
+        throw L.error("scene.kind", "unknown scene kind " + quote(kind) + "; expected one of tank, wedge");
       s.kind = *k;
     }
   }
@@ -659,8 +727,10 @@ Scene read_document(Value doc, const std::string& path, const std::vector<std::s
       g.missing("dx", "a positive number of metres");
     switch (s.kind) {
       case SceneKind::Tank: read_tank_geometry(g, s); break;
+      case SceneKind::Wedge: read_tank_geometry(g, s); break;  // a wedge scene has a tank too
     }
   }
+  if (s.kind == SceneKind::Wedge) read_wedge(root, s, L);
 
   read_physics(root, s);
   read_scheme(root, s, L);
@@ -670,9 +740,8 @@ Scene read_document(Value doc, const std::string& path, const std::vector<std::s
   read_probes(root, s, L);
 
   L.finish(doc);
-  switch (s.kind) {
-    case SceneKind::Tank: check_tank(s, L); break;
-  }
+  check_tank(s, L);
+  if (s.kind == SceneKind::Wedge) check_wedge(s, L);
   L.finish(doc);
   return s;
 }
@@ -690,13 +759,29 @@ double Scene::smoothing_length() const {
 // depth) that rule gives 0, and 10 m/s is used instead: set physics.c0 for such a case.
 double Scene::sound_speed() const {
   if (fluid.c0 > 0.0) return fluid.c0;
-  double depth = 0.0;
-  switch (kind) {
-    case SceneKind::Tank: depth = tank.water_depth; break;
-  }
   const double g = std::abs(gravity);
-  if (g * depth > 0.0) return 10.0 * std::sqrt(2.0 * g * depth);
+  double speed = std::sqrt(2.0 * g * tank.water_depth);
+  if (kind == SceneKind::Wedge) {
+    // The body's speed at contact: V, or v0 + a tau after falling the drop height.
+    double v = motion.velocity;
+    if (motion.kind == MotionKind::ConstantAcceleration)
+      v = std::sqrt(std::max(0.0, motion.velocity * motion.velocity +
+                                      2.0 * motion.acceleration * wedge.drop_height));
+    speed = std::max(speed, v);
+  }
+  if (speed > 0.0) return 10.0 * speed;
   return 10.0;
+}
+
+// Time from the start to the keel's contact: drop_height = v0 tau + a tau^2 / 2.
+double Scene::contact_delay() const {
+  if (kind != SceneKind::Wedge || wedge.drop_height <= 0.0) return 0.0;
+  const double a = wedge.drop_height, v0 = motion.velocity;
+  if (motion.kind == MotionKind::ConstantVelocity) return a / v0;
+  const double acc = motion.acceleration;
+  if (std::abs(acc) < 1e-300) return a / v0;
+  const double disc = v0 * v0 + 2.0 * acc * a;
+  return (-v0 + std::sqrt(std::max(0.0, disc))) / acc;
 }
 
 std::string Scene::resolved_options() const {
@@ -712,13 +797,25 @@ std::string Scene::resolved_options() const {
 
   o << "\n[geometry]\n";
   num("dx", dx);
-  switch (kind) {
-    case SceneKind::Tank:
-      num("tank_width", tank.width);
-      num("tank_height", tank.height);
-      num("water_depth", tank.water_depth);
-      integer("wall_layers", tank.wall_layers);
-      break;
+  num("tank_width", tank.width);
+  num("tank_height", tank.height);
+  num("water_depth", tank.water_depth);
+  integer("wall_layers", tank.wall_layers);
+  if (kind == SceneKind::Wedge) {
+    o << "\n[wedge]\n";
+    num("deadrise_deg", wedge.deadrise_deg);
+    num("breadth", wedge.breadth);
+    num("height", wedge.height);
+    num("keel_x", wedge_keel_x());
+    num("drop_height", wedge.drop_height);
+    integer("layers", wedge.layers);
+    o << "\n[motion]\n";
+    str("kind", motion_name(motion.kind));
+    num("velocity", motion.velocity);
+    num("acceleration", motion.acceleration);
+    o << "\n[sensors]\n";
+    integer("count", sensors.count);
+    num("offset", sensors.offset);
   }
 
   o << "\n[physics]\n";

@@ -29,7 +29,8 @@ class SceneError : public std::runtime_error {
   std::string file_, key_;
 };
 
-enum class SceneKind { Tank };
+// A tank of still water; or the same tank with a wedge entering it.
+enum class SceneKind { Tank, Wedge };
 
 // Rectangular tank with its inner bottom-left corner at the origin; y points up.
 struct TankGeometry {
@@ -39,9 +40,38 @@ struct TankGeometry {
   int wall_layers = 4;       // layers of fixed particles at dx spacing (support 3h = 4 dx)
 };
 
+// A symmetric wedge, keel down: faces rising at the deadrise angle from the keel to the knuckles at
+// half the breadth, then vertical sides up to the top (or, when the top is lower than the
+// knuckles, faces cut off at the top). Built of particles on layers parallel to its outline.
+struct WedgeGeometry {
+  double deadrise_deg = 30.0;  // angle between each face and the horizontal, in (0, 90)
+  double breadth = 0.718;      // top width [m] (thesis)
+  double height = 0.267;       // keel to top [m] (thesis)
+  double keel_x = -1.0;        // keel position across the tank [m]; < 0 = the tank's centre
+  double drop_height = 0.0;    // keel above the still surface at the start [m] (thesis 0.35)
+  int layers = 0;              // particle layers inward from the outline; 0 = fill the body
+};
+
+enum class MotionKind { ConstantVelocity, ConstantAcceleration };
+
+// Prescribed vertical motion of the body (downward speeds positive).
+struct BodyMotion {
+  MotionKind kind = MotionKind::ConstantVelocity;
+  double velocity = 1.0;      // entry speed V (constant velocity) or the speed at the start [m/s]
+  double acceleration = 9.81;  // downward acceleration for constant_acceleration [m/s^2]
+};
+
+// Pressure sensors along the right face from keel to knuckle, read by Shepard interpolation of
+// the fluid pressure at `offset` dx outside the face.
+struct SensorLine {
+  int count = 25;       // thesis: 25
+  double offset = 0.0;  // distance from the face into the water, in units of dx
+};
+
 struct FluidProperties {
   double rho0 = 1000.0;   // reference density [kg/m^3]
-  double c0 = 0.0;        // numerical speed of sound [m/s]; 0 = 10 * sqrt(2 g H)
+  double c0 = 0.0;        // numerical speed of sound [m/s]; 0 = 10 x the largest expected speed
+                          // (tank: sqrt(2 g H); wedge: also the body's speed at contact)
   double gamma = 7.0;     // Tait exponent
   double viscosity = 1e-6;  // kinematic viscosity nu [m^2/s]
 };
@@ -70,7 +100,7 @@ struct Probe {
 };
 
 struct RunControl {
-  double end_time = 1.0;  // simulated seconds
+  double end_time = 1.0;  // simulated seconds (wedge: after the keel's first contact)
   int threads = 0;        // 0 = OpenMP default
 };
 
@@ -104,9 +134,17 @@ struct Scene {
   HealthLimits health;
   OutputOptions output;
   std::vector<Probe> probes;
+  WedgeGeometry wedge;  // kind == Wedge only
+  BodyMotion motion;    // kind == Wedge only
+  SensorLine sensors;   // kind == Wedge only
 
   double smoothing_length() const;  // h = h_over_dx * dx
   double sound_speed() const;       // c0, resolved from the default rule when 0
+  // Seconds from the start of the run to the keel's first contact with the still surface (0 for
+  // a tank); output times are measured from that contact.
+  double contact_delay() const;
+  // Keel position across the tank, with the default (centre) resolved.
+  double wedge_keel_x() const { return wedge.keel_x >= 0.0 ? wedge.keel_x : 0.5 * tank.width; }
   // Every option after defaults and overrides, as "key = value" lines in TOML syntax, in a fixed
   // order; this is what the run file records as the resolved options.
   std::string resolved_options() const;

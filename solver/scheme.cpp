@@ -1,6 +1,7 @@
 #include "solver/scheme.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 #include "solver/pair_loops.hpp"
@@ -128,6 +129,50 @@ EvaluationSummary Scheme::evaluate(Particles& P, const NeighbourList& list, bool
   gradient_correction(P, list);
   forces(P, list);
   return summary;
+}
+
+void Scheme::solid_force(const Particles& P, const NeighbourList& list, double& fx,
+                         double& fy) const {
+  constexpr auto fluid = static_cast<std::uint8_t>(Phase::Fluid);
+  constexpr auto solid = static_cast<std::uint8_t>(Phase::Solid);
+  const bool corrected = config_.gradient_correction, viscous = config_.viscosity;
+  const double kv = config_.params.viscous_factor;
+  double sx = 0.0, sy = 0.0;
+  with_kernel(config_.kernel, config_.h, [&](auto kernel) {
+    const auto n = static_cast<std::int64_t>(P.size());
+#pragma omp parallel for reduction(+ : sx, sy) schedule(static)
+    for (std::int64_t jj = 0; jj < n; ++jj) {
+      const auto j = static_cast<std::uint32_t>(jj);
+      if (P.phase[j] != solid) continue;
+      for (const std::uint32_t* it = list.begin(j); it != list.end(j); ++it) {
+        const std::uint32_t i = *it;
+        if (P.phase[i] != fluid) continue;
+        const double rx = P.x[i] - P.x[j], ry = P.y[i] - P.y[j];
+        const double r2 = rx * rx + ry * ry;
+        if (r2 == 0.0) continue;
+        const double r = std::sqrt(r2), f = kernel.F(r, 1.0 / r);
+        double gx = f * rx, gy = f * ry;  // grad_i W_ij
+        if (corrected) {
+          const double cx = P.L00[i] * gx + P.L01[i] * gy, cy = P.L10[i] * gx + P.L11[i] * gy;
+          gx = cx;
+          gy = cy;
+        }
+        const double pij = P.p_over_psi2[i] + P.p_over_psi2[j];
+        double ax = -pij * gx, ay = -pij * gy;  // m_i times the pressure acceleration
+        if (viscous) {
+          const double Pi = ((P.vx[i] - P.vx[j]) * rx + (P.vy[i] - P.vy[j]) * ry) / r2 *
+                            P.volume[j] * kv * P.rho[i] / P.psi[i];
+          ax += Pi * gx;
+          ay += Pi * gy;
+        }
+        sx -= ax;
+        sy -= ay;
+      }
+    }
+    return 0;
+  });
+  fx = sx;
+  fy = sy;
 }
 
 std::size_t detect_free_surface(Particles& P, double threshold) {

@@ -51,6 +51,10 @@ class Scheme {
   void pressure(Particles& P) const;  // p and p / psi^2 from rho and psi
   void gradient_correction(Particles& P, const NeighbourList& list) const;
   void forces(Particles& P, const NeighbourList& list) const;  // (3.34) and (3.35)
+  // The force per unit depth that the fluid exerts on the solid particles: minus the sum over
+  // fluid particles i of the pair forces m_i a_ij from their solid neighbours j in (3.35), with
+  // m_i = rho_i / psi_i, so that it is equal and opposite to what the fluid feels by construction.
+  void solid_force(const Particles& P, const NeighbourList& list, double& fx, double& fy) const;
 
  private:
   using SumFn = void (*)(const Scheme&, Particles&, const NeighbourList&, bool);

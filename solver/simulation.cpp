@@ -48,15 +48,22 @@ std::string to_string(Failure f) {
 }
 
 namespace {
-Particles tank_particles(const Scene& scene) {
+// The tank, and for a wedge scene the wedge above (or at) the surface where it starts.
+Particles scene_particles(const Scene& scene) {
   Particles P;
   build_tank(scene, TaitEquationOfState(scene.fluid.rho0, scene.sound_speed(), scene.fluid.gamma), P);
+  if (scene.kind == SceneKind::Wedge) {
+    const WedgeOutline outline = wedge_outline(scene.wedge);
+    const BodyState start = PrescribedMotion(scene, lattice_surface(scene)).at(-scene.contact_delay());
+    for (const Point2& b : wedge_particles(outline, scene.dx, scene.wedge.layers))
+      P.add_body(start.x + b.x, start.y + b.y, b.x, b.y, scene.fluid.rho0);
+  }
   return P;
 }
 }  // namespace
 
 Simulation::Simulation(const Scene& scene)
-    : Simulation(scene, tank_particles(scene), tank_domain(scene)) {}
+    : Simulation(scene, scene_particles(scene), tank_domain(scene)) {}
 
 Simulation::Simulation(const Scene& scene, Particles initial, const Box& domain)
     : scene_(scene),
@@ -64,7 +71,17 @@ Simulation::Simulation(const Scene& scene, Particles initial, const Box& domain)
       eos_(scene.fluid.rho0, scene.sound_speed(), scene.fluid.gamma),
       scheme_(scheme_config(scene), eos_),
       P_(std::move(initial)),
-      domain_(domain) {
+      domain_(domain),
+      time_(-scene.contact_delay()),
+      surface_(lattice_surface(scene)) {
+  if (scene_.kind == SceneKind::Wedge) {
+    const WedgeOutline outline = wedge_outline(scene_.wedge);
+    body_.emplace(Body{PrescribedMotion(scene_, surface_), outline,
+                       face_sensors(outline, scene_.sensors.count, scene_.sensors.offset * scene_.dx),
+                       BodyState{}, 0.0, 0.0});
+    body_->state = body_->motion.at(time_);
+    place_body(P_, body_->state);
+  }
   P_.allocate_scratch(scheme_.fields());
   grid_ = CellGrid(domain_, scheme_.list_radius());
   update_neighbours();
@@ -73,7 +90,20 @@ Simulation::Simulation(const Scene& scene, Particles initial, const Box& domain)
   corrections_.shifting = scene_.scheme.shifting;
   // Rates at t = 0, so that the first step and its dt see the initial state.
   scheme_.evaluate(P_, list_, false);
+  update_body_force();
   initial_dt_ = stable_dt();
+}
+
+void Simulation::update_body_force() {
+  if (body_) scheme_.solid_force(P_, list_, body_->force_x, body_->force_y);
+}
+
+std::vector<ProbeReading> Simulation::sensor_readings() const {
+  std::vector<ProbeReading> out;
+  if (!body_) return out;
+  for (const FaceSensor& s : body_->sensors)
+    out.push_back(probe(body_->state.x + s.position.x, body_->state.y + s.position.y));
+  return out;
 }
 
 void Simulation::update_neighbours(bool mid_step) {
@@ -111,13 +141,19 @@ Health Simulation::step() {
   // Two particles that each moved less than half the skin cannot have come within the support
   // unseen; otherwise the half-step evaluation gets lists of its own.
   const double moved = predictor_half_step(P_, dt, corrections_);
+  if (body_) place_body(P_, body_->motion.at(time_ + 0.5 * dt));
   if (2.0 * moved > Scheme::kSkinOverH * h_) {
     update_neighbours(true);
     ++mid_step_rebuilds_;
   }
   scheme_.evaluate(P_, list_, filter_now);
+  update_body_force();  // at the half step, where the corrector's rates are
   corrector_full_step(P_, dt, corrections_);
   time_ += dt;
+  if (body_) {
+    body_->state = body_->motion.at(time_);
+    place_body(P_, body_->state);
+  }
   last_dt_ = dt;
   ++steps_;
   return check_health(dt);
@@ -197,7 +233,7 @@ Health Simulation::check_health(double dt) const {
   return h;
 }
 
-double Simulation::probe_pressure(double x, double y) const {
+ProbeReading Simulation::probe(double x, double y) const {
   double pw = 0.0, w = 0.0;
   IndexRange ranges[3];
   const int nr = grid_.neighbour_ranges_at(x, y, ranges);
@@ -213,7 +249,7 @@ double Simulation::probe_pressure(double x, double y) const {
       }
     return 0;
   });
-  return w > 0.0 ? pw / w : std::nan("");
+  return ProbeReading{w > 0.0 ? pw / w : std::nan(""), w};
 }
 
 std::uint64_t Simulation::count_pairs() const {

@@ -2,12 +2,15 @@
 // One run of a scene: the particles, the compiled scheme variant, the neighbour grid and the time
 // loop, with the health checks that end a run with a named diagnosis instead of letting it run on.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "solver/cell_grid.hpp"
 #include "solver/neighbour_list.hpp"
 #include "solver/particles.hpp"
+#include "solver/rigid_body.hpp"
+#include "solver/wedge_geometry.hpp"
 #include "solver/scene.hpp"
 #include "solver/scheme.hpp"
 #include "solver/time_integration.hpp"
@@ -27,6 +30,22 @@ struct Diagnostics {
 // Why a run stopped early; None while healthy.
 enum class Failure { None, NotFinite, DensityOutOfBounds, ParticleEscaped, TimeStepCollapse };
 std::string to_string(Failure f);
+
+// A Shepard interpolation of the fluid pressure at a point: p = sum p_j W V_j / sum W V_j over
+// fluid particles, and its weight sum W V_j (about 1 with a full support, 1/2 on a flat wall).
+struct ProbeReading {
+  double pressure = 0.0;  // NaN where no fluid particle is within the support
+  double weight = 0.0;
+};
+
+// A wedge scene's body: its motion and its pressure sensors.
+struct Body {
+  PrescribedMotion motion;
+  WedgeOutline outline;
+  std::vector<FaceSensor> sensors;  // in the wedge frame
+  BodyState state;
+  double force_x = 0.0, force_y = 0.0;  // fluid force on the body per unit depth [N/m]
+};
 
 struct Health {
   Failure failure = Failure::None;
@@ -59,8 +78,15 @@ class Simulation {
   // Pressure from the current density (3.33): the corrector leaves p at the half step, so output
   // calls this first to report p consistent with rho at t^{n+1}.
   void refresh_pressure() { scheme_.pressure(P_); }
-  // Shepard interpolation of the fluid pressure at a point; NaN where no fluid is within support.
-  double probe_pressure(double x, double y) const;
+  // Shepard interpolation of the fluid pressure at a point.
+  ProbeReading probe(double x, double y) const;
+  double probe_pressure(double x, double y) const { return probe(x, y).pressure; }
+  // The wedge, when the scene has one.
+  const Body* body() const { return body_ ? &*body_ : nullptr; }
+  // The sensor readings of the wedge at its current position.
+  std::vector<ProbeReading> sensor_readings() const;
+  // The still surface (the lattice's): z = y - surface is the height above it.
+  double surface() const { return surface_; }
   // The largest stable step at the current state: acoustic CFL (3.45), viscous and body-force.
   double stable_dt() const;
   // Re-sorts the particles into cell order and rebuilds the neighbour lists (mid_step: inside a
@@ -82,8 +108,11 @@ class Simulation {
   NeighbourList list_;
   Box domain_;
   CorrectionWeights corrections_;
-  double time_ = 0.0, last_dt_ = 0.0, initial_dt_ = 0.0;
+  double time_, last_dt_ = 0.0, initial_dt_ = 0.0;
   std::int64_t steps_ = 0, mid_step_rebuilds_ = 0;
+  double surface_;
+  std::optional<Body> body_;
+  void update_body_force();
 };
 
 }  // namespace slamsph

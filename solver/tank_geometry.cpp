@@ -1,5 +1,6 @@
 #include "solver/tank_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace slamsph {
@@ -10,6 +11,10 @@ double hydrostatic_density(const TaitEquationOfState& eos, double gravity, doubl
   return eos.density(eos.rho0 * std::abs(gravity) * depth);
 }
 
+double lattice_surface(const Scene& scene) {
+  return std::round(scene.tank.water_depth / scene.dx) * scene.dx;
+}
+
 void build_tank(const Scene& scene, const TaitEquationOfState& eos, Particles& P) {
   const double dx = scene.dx;
   const auto& t = scene.tank;
@@ -17,7 +22,7 @@ void build_tank(const Scene& scene, const TaitEquationOfState& eos, Particles& P
   const int ny_water = static_cast<int>(std::round(t.water_depth / dx));
   const int ny_wall = static_cast<int>(std::round(t.height / dx));
   const int layers = t.wall_layers;
-  const double H = ny_water * dx;  // the lattice's own surface (equals water_depth when it divides)
+  const double H = lattice_surface(scene);  // equals water_depth when dx divides it
   auto rho_at = [&](double y) { return hydrostatic_density(eos, scene.gravity, H, y); };
 
   for (int j = 0; j < ny_water; ++j)
@@ -42,7 +47,10 @@ void build_tank(const Scene& scene, const TaitEquationOfState& eos, Particles& P
 Box tank_domain(const Scene& scene) {
   const double wall = scene.tank.wall_layers * scene.dx;
   const double m = scene.health.domain_margin;
-  return Box{-wall - m, -wall - m, scene.tank.width + wall + m, scene.tank.height + m};
+  double top = scene.tank.height;
+  if (scene.kind == SceneKind::Wedge)
+    top = std::max(top, lattice_surface(scene) + scene.wedge.drop_height + scene.wedge.height);
+  return Box{-wall - m, -wall - m, scene.tank.width + wall + m, top + m};
 }
 
 }  // namespace slamsph

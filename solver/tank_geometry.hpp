@@ -14,6 +14,8 @@ void build_tank(const Scene& scene, const TaitEquationOfState& eos, Particles& P
 // The region particles may occupy: the tank with its walls, open above up to the tank top, plus
 // the health margin on every side.
 Box tank_domain(const Scene& scene);
+// The still surface of the particle lattice: the depth rounded to whole particle layers.
+double lattice_surface(const Scene& scene);
 // The hydrostatic density at height y for still water of depth H.
 double hydrostatic_density(const TaitEquationOfState& eos, double gravity, double H, double y);
 

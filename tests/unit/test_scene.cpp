@@ -358,8 +358,8 @@ TEST(Scene, UnknownKernelListsValidNames) {
 }
 
 TEST(Scene, UnknownKind) {
-  expect_error("[scene]\nname = \"t\"\nkind = \"wedge\"\n[geometry]\ndx = 0.02\n",
-               {"t.toml", "scene.kind", "expected one of tank"});
+  expect_error("[scene]\nname = \"t\"\nkind = \"sphere\"\n[geometry]\ndx = 0.02\n",
+               {"t.toml", "scene.kind", "expected one of tank, wedge"});
 }
 
 TEST(Scene, WaterDeeperThanTank) {
@@ -420,6 +420,27 @@ TEST(Scene, ResolvedOptionsRoundTripAwkwardNumbers) {
   const Scene b = parse_scene(a.resolved_options(), "resolved");
   expect_same(a, b);
   EXPECT_EQ(b.fluid.c0, 10.0);
+}
+
+TEST(Scene, WedgeTablesAndTheirChecks) {
+  const std::string wedge = "[scene]\nname = \"w\"\nkind = \"wedge\"\n[geometry]\ndx = 0.01\n";
+  const Scene s = parse(wedge + "[wedge]\ndeadrise_deg = 20.0\ndrop_height = 0.35\n[motion]\nvelocity = 2.0\n");
+  EXPECT_EQ(s.kind, SceneKind::Wedge);
+  EXPECT_EQ(s.wedge.deadrise_deg, 20.0);
+  EXPECT_DOUBLE_EQ(s.contact_delay(), 0.175);
+  EXPECT_DOUBLE_EQ(s.wedge_keel_x(), 1.4);  // the tank's centre by default
+  // c0 defaults to ten times the largest expected speed: the entry speed here beats sqrt(2 g H).
+  EXPECT_DOUBLE_EQ(parse(wedge + "[motion]\nvelocity = 10.0\n").sound_speed(), 100.0);
+  expect_error(wedge + "[wedge]\ndeadrise_deg = 90.0\n", {"t.toml", "wedge.deadrise_deg", "0 < angle < 90"});
+  expect_error(wedge + "[wedge]\nbreadth = 3.0\n", {"t.toml", "wedge.breadth", "fit inside the tank"});
+  expect_error(wedge + "[motion]\nkind = \"spinning\"\n", {"t.toml", "motion.kind", "unknown motion"});
+  expect_error(wedge + "[motion]\nvelocity = 0.0\n", {"t.toml", "motion.velocity", "positive entry speed"});
+  expect_error(wedge + "[sensors]\ncount = 0\n", {"t.toml", "sensors.count", "integer >= 1"});
+  // The wedge tables belong to wedge scenes only.
+  expect_error(kMinimal + "[wedge]\ndeadrise_deg = 20.0\n", {"t.toml", "wedge", "unknown table [wedge]"});
+  // resolved_options() of a wedge scene reads back to the same scene.
+  const Scene again = parse(s.resolved_options());
+  EXPECT_EQ(again.resolved_options(), s.resolved_options());
 }
 
 }  // namespace

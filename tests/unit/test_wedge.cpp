@@ -1,0 +1,136 @@
+// The wedge's particle outline, its prescribed motion and its sensors, against closed forms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/rigid_body.hpp"
+#include "solver/scene.hpp"
+#include "solver/simulation.hpp"
+#include "solver/wedge_geometry.hpp"
+
+using namespace slamsph;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+Scene wedge_scene() {
+  Scene s;
+  s.name = "wedge";
+  s.kind = SceneKind::Wedge;
+  s.dx = 0.02;
+  s.gravity = 0.0;
+  s.fluid.c0 = 20.0;
+  s.tank.width = 1.2;
+  s.tank.height = 0.8;
+  s.tank.water_depth = 0.4;
+  s.wedge.breadth = 0.5;
+  s.wedge.height = 0.2;
+  s.wedge.deadrise_deg = 30.0;
+  s.motion.velocity = 1.0;
+  return s;
+}
+}  // namespace
+
+TEST(Wedge, OutlineFollowsDeadriseAndBreadth) {
+  WedgeGeometry w;
+  w.deadrise_deg = 30.0;
+  w.breadth = 0.718;
+  w.height = 0.267;
+  const WedgeOutline o = wedge_outline(w);
+  ASSERT_EQ(o.vertices.size(), 5u);  // knuckles below the top: vertical sides
+  EXPECT_NEAR(o.right_knuckle.x, 0.359, 1e-15);
+  EXPECT_NEAR(o.right_knuckle.y, 0.359 * std::tan(kPi / 6), 1e-15);
+  EXPECT_NEAR(o.face_length, 0.359 / std::cos(kPi / 6), 1e-14);
+  // A steep wedge whose faces reach the top before half the breadth: a triangle.
+  w.deadrise_deg = 60.0;
+  const WedgeOutline t = wedge_outline(w);
+  EXPECT_EQ(t.vertices.size(), 3u);
+  EXPECT_NEAR(t.right_knuckle.y, 0.267, 1e-15);
+}
+
+TEST(Wedge, ParticlesLieInsideOnLayersParallelToTheFace) {
+  WedgeGeometry w;
+  w.deadrise_deg = 30.0;
+  w.breadth = 0.5;
+  w.height = 0.2;
+  const double dx = 0.01;
+  const WedgeOutline o = wedge_outline(w);
+  const auto pts = wedge_particles(o, dx, 0);
+  const double b = o.deadrise;
+  int first_layer = 0;
+  double area_estimate = 0.0;
+  for (const Point2& p : pts) {
+    // Inside: above both faces, below the top, within the breadth.
+    const double d_right = p.y * std::cos(b) - p.x * std::sin(b);  // distance above the right face
+    const double d_left = p.y * std::cos(b) + p.x * std::sin(b);
+    EXPECT_GT(d_right, 0.0);
+    EXPECT_GT(d_left, 0.0);
+    EXPECT_LT(p.y, 0.2);
+    EXPECT_LT(std::abs(p.x), 0.25);
+    // The first layer of the right face sits half a spacing inside it.
+    if (p.x > 0.05 && p.x < 0.2 && std::abs(d_right - 0.5 * dx) < 1e-9) ++first_layer;
+    area_estimate += dx * dx;
+  }
+  // Face particles between x = 0.05 and 0.2: the arc 0.15 / cos b at spacing ~dx.
+  EXPECT_NEAR(first_layer, 0.15 / std::cos(b) / dx, 2.0);
+  // Filled body: one particle per dx^2 of area, to within the rounding of the layers (3 %).
+  const double area = 0.25 * 0.25 * std::tan(b) + 0.5 * (0.2 - 0.25 * std::tan(b));
+  EXPECT_NEAR(area_estimate, area, 0.03 * area);
+}
+
+TEST(Wedge, SensorsOnTheFace) {
+  WedgeGeometry w;
+  const WedgeOutline o = wedge_outline(w);
+  const auto s = face_sensors(o, 25, 0.0);
+  ASSERT_EQ(s.size(), 25u);
+  for (const FaceSensor& f : s) EXPECT_NEAR(f.position.y, f.position.x * std::tan(o.deadrise), 1e-14);
+  EXPECT_NEAR(s.front().arc, 0.5 / 25 * o.face_length, 1e-15);
+  // An offset moves a sensor along the outward normal, down and away from the face.
+  const auto off = face_sensors(o, 25, 0.01);
+  EXPECT_NEAR(std::hypot(off[3].position.x - s[3].position.x, off[3].position.y - s[3].position.y),
+              0.01, 1e-15);
+  EXPECT_LT(off[3].position.y, s[3].position.y);
+}
+
+TEST(Wedge, PrescribedMotionMeetsTheSurfaceAtTimeZero) {
+  Scene s = wedge_scene();
+  s.wedge.drop_height = 0.3;
+  s.motion.velocity = 2.0;
+  EXPECT_NEAR(s.contact_delay(), 0.15, 1e-15);
+  const PrescribedMotion m(s, 0.4);
+  EXPECT_NEAR(m.at(-0.15).y, 0.7, 1e-15);
+  EXPECT_NEAR(m.at(0.0).y, 0.4, 1e-15);
+  EXPECT_EQ(m.at(0.1).vy, -2.0);
+  // Constant acceleration from rest: the drop a is covered in sqrt(2 a / g), arriving at sqrt(2 g a).
+  s.motion.kind = MotionKind::ConstantAcceleration;
+  s.motion.velocity = 0.0;
+  s.motion.acceleration = 9.81;
+  EXPECT_NEAR(s.contact_delay(), std::sqrt(2 * 0.3 / 9.81), 1e-15);
+  const PrescribedMotion a(s, 0.4);
+  EXPECT_NEAR(a.contact_speed(), std::sqrt(2 * 9.81 * 0.3), 1e-14);
+  EXPECT_NEAR(a.at(-s.contact_delay()).y, 0.7, 1e-14);
+  EXPECT_NEAR(a.at(-s.contact_delay()).vy, 0.0, 1e-14);
+}
+
+TEST(Wedge, BodyParticlesMoveRigidlyWithThePrescribedVelocity) {
+  Scene s = wedge_scene();
+  s.wedge.drop_height = 0.2;  // beyond the kernel support (3 h = 0.08 m) of the water
+  Simulation sim(s);
+  const Body* b = sim.body();
+  ASSERT_NE(b, nullptr);
+  EXPECT_NEAR(sim.time(), -0.2, 1e-15);
+  for (int k = 0; k < 20; ++k) ASSERT_TRUE(sim.step().ok());
+  const Particles& P = sim.particles();
+  const double keel_y = sim.surface() - 1.0 * sim.time();
+  std::size_t solids = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.phase[i] != static_cast<std::uint8_t>(Phase::Solid)) continue;
+    ++solids;
+    EXPECT_NEAR(P.y[i], keel_y + P.body_y[i], 1e-12);
+    EXPECT_NEAR(P.x[i], s.wedge_keel_x() + P.body_x[i], 1e-12);
+    EXPECT_EQ(P.vy[i], -1.0);
+  }
+  EXPECT_GT(solids, 100u);
+  // Still out of reach of the water: no fluid force at all.
+  EXPECT_EQ(b->force_y, 0.0);
+}
