@@ -4,4 +4,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
+# The long acceptance sweeps carry their own label and are left out unless asked for.
+if [ $# -eq 0 ]; then set -- -LE acceptance; fi
 ctest --preset release -j "$(nproc)" "$@"
