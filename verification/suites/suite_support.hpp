@@ -1,0 +1,110 @@
+#pragma once
+// What the verification suites share: the metrics book that turns measured values into verdicts
+// against the case's metrics file (and notices metrics the file expects but the suite did not
+// compute, or values the suite computed that the file has no tolerance for), a wall clock, and the
+// particle lattices the suites run the solver's passes on.
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "solver/cell_grid.hpp"
+#include "solver/particles.hpp"
+#include "verification/case_metrics.hpp"
+#include "verification/verdict.hpp"
+
+namespace slamsph::verification::suites {
+
+class MetricBook {
+ public:
+  explicit MetricBook(const std::filesystem::path& file) : metrics_(load_case_metrics(file)) {}
+
+  const CaseMetrics& metrics() const { return metrics_; }
+
+  // The verdict of `value` for metric `name` of the file, filed under `case_name`. A metric the
+  // file does not know is a failed verdict (a computed value without a tolerance is a defect).
+  void record(const std::string& case_name, const std::string& name, double value) {
+    if (!metrics_.contains(name)) {
+      Verdict v;
+      v.case_name = case_name;
+      v.metric = name;
+      v.value = value;
+      v.comparison = "?";
+      v.reason = "no tolerance for this metric";
+      v.passed = false;
+      v.detail = "metric '" + name + "' is missing from " + metrics_.source_path;
+      verdicts_.push_back(v);
+      return;
+    }
+    recorded_.insert(name);
+    verdicts_.push_back(evaluate(metrics_.at(name), value, case_name));
+  }
+
+  // All verdicts; every metric of the file that was not recorded becomes a failed verdict.
+  std::vector<Verdict> finish() const {
+    std::vector<Verdict> out = verdicts_;
+    for (const std::string& name : metrics_.order)
+      if (recorded_.count(name) == 0) {
+        const MetricSpec& s = metrics_.at(name);
+        Verdict v;
+        v.case_name = "(not computed)";
+        v.metric = name;
+        v.value = 0.0;
+        v.tolerance = s.tolerance;
+        v.comparison = to_string(s.comparison);
+        v.expected = s.expected;
+        v.reason = s.reason;
+        v.passed = false;
+        v.detail = "the metrics file expects this metric (" + s.source +
+                   ") but the suite did not compute it";
+        out.push_back(v);
+      }
+    return out;
+  }
+
+ private:
+  CaseMetrics metrics_;
+  std::vector<Verdict> verdicts_;
+  std::set<std::string> recorded_;
+};
+
+class WallClock {
+ public:
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// n x n fluid particles at spacing 1/n on the unit square, at ((i + 1/2) dx, (j + 1/2) dx), each
+// coordinate moved by a uniform random offset in [-jitter dx, jitter dx] (std::mt19937 with `seed`,
+// so that every run sees the same particles).
+inline Particles unit_square_lattice(int n, double jitter, unsigned seed, double density) {
+  Particles P;
+  const double dx = 1.0 / n;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      double px = (i + 0.5) * dx, py = (j + 0.5) * dx;
+      if (jitter > 0.0) {
+        px += jitter * dx * u(rng);
+        py += jitter * dx * u(rng);
+      }
+      P.add(px, py, density, Phase::Fluid);
+    }
+  return P;
+}
+
+// The box the cell grid of unit_square_lattice needs (one dx of slack on every side).
+inline Box unit_square_box(int n) {
+  const double dx = 1.0 / n;
+  return Box{-dx, -dx, 1.0 + dx, 1.0 + dx};
+}
+
+}  // namespace slamsph::verification::suites
