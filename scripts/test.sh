@@ -6,4 +6,6 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 # The long acceptance sweeps carry their own label and are left out unless asked for.
 if [ $# -eq 0 ]; then set -- -LE acceptance; fi
+# Tests run side by side: OpenMP threads that wait sleep instead of spinning on a shared core.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
 ctest --preset release -j "$(nproc)" "$@"
