@@ -1,22 +1,29 @@
 #pragma once
-// The wedge as a rigid body with prescribed vertical motion (thesis chapter 4): its keel follows
-// a closed-form path, and every body particle is placed at keel + its body-frame offset and given
-// the body's velocity (no slip). Time is measured from the keel's first contact with the still
-// surface, negative before it.
+// The wedge as a rigid body. Its state is that of its centroid (position, velocity, rotation angle
+// and rate); every body particle sits at centroid + R(theta) (b - c) for its body-frame position b
+// (c the body-frame centroid) and moves with the rigid velocity u + omega x r (no slip).
+//  - Prescribed motion (thesis chapter 4): the keel follows a closed-form vertical path.
+//  - Free fall (chapter 5): the centroid integrates M du/dt = F + M g and I domega/dt = T with the
+//    fluid's force F and moment T, by the same predictor-corrector as the particles.
+// Time is measured from the keel's first contact with the still surface, negative before it.
 #include "solver/particles.hpp"
 #include "solver/scene.hpp"
+#include "solver/wedge_geometry.hpp"
 
 namespace slamsph {
 
 struct BodyState {
-  double x = 0.0, y = 0.0;    // keel position [m]
-  double vx = 0.0, vy = 0.0;  // keel velocity [m/s]
+  double x = 0.0, y = 0.0;    // centroid [m]
+  double vx = 0.0, vy = 0.0;  // centroid velocity [m/s]
+  double theta = 0.0, omega = 0.0;  // rotation [rad] and its rate [rad/s], counter-clockwise
 };
 
+// Closed-form keel path of the prescribed motions; also the keel at the start of a free fall.
 class PrescribedMotion {
  public:
   // The scene's motion; surface_y is the still surface, where the keel is at t = 0.
   PrescribedMotion(const Scene& scene, double surface_y);
+  // The keel's position and velocity at time t (rotation zero).
   BodyState at(double t) const;
   double contact_speed() const { return v_contact_; }
 
@@ -25,7 +32,22 @@ class PrescribedMotion {
   double keel_x_, surface_y_, v_contact_, acceleration_;
 };
 
-// Moves the body particles to the state `s` (positions and velocities).
-void place_body(Particles& P, const BodyState& s);
+// Mass properties from the body particles, each carrying dx^2 of area (the volume sums of thesis
+// (5.4)-(5.5)).
+struct MassProperties {
+  Point2 centroid;       // body frame
+  double area = 0.0;     // [m^2 per m]
+  double mass = 0.0;     // [kg/m]
+  double inertia = 0.0;  // about the centroid [kg m]
+};
+MassProperties mass_properties(const std::vector<Point2>& body_points, double dx, double density,
+                               double mass_override);
+
+// Moves the body particles to the state `s` (positions and velocities); `c` is the body-frame
+// centroid.
+void place_body(Particles& P, const BodyState& s, const Point2& c);
+
+// The keel (body-frame origin) of a body in state s.
+Point2 keel_position(const BodyState& s, const Point2& c);
 
 }  // namespace slamsph

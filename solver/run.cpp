@@ -108,7 +108,8 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     // The keel's height above the still surface, its vertical velocity, the fluid force on the
     // body, and each face sensor's pressure with its Shepard weight (about 1/2 with full fluid
     // support on one side of a flat face, less where the support is cut off).
-    for (const char* c : {"body_z", "body_vy", "body_force_x", "body_force_y"}) columns.push_back(c);
+    for (const char* c : {"body_z", "body_vy", "body_force_x", "body_force_y", "body_theta"})
+      columns.push_back(c);
     for (std::size_t k = 0; k < sim.body()->sensors.size(); ++k) {
       columns.push_back("sensor_" + std::to_string(k));
       columns.push_back("sensor_" + std::to_string(k) + "_weight");
@@ -122,6 +123,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     file.set_attribute("sensor_arc_lengths", a.str());
     file.set_attribute("still_surface_y", sim.surface());
     file.set_attribute("contact_delay_s", scene.contact_delay());
+    file.set_attribute("body_mass", sim.body()->mass.mass);
+    file.set_attribute("body_area", sim.body()->mass.area);
+    file.set_attribute("body_inertia", sim.body()->mass.inertia);
   }
   file.define_series(columns);
   std::vector<double> row(columns.size());
@@ -139,10 +143,11 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
       row[7 + k] = sim.probe_pressure(scene.probes[k].x, scene.probes[k].y);
     if (const Body* b = sim.body()) {
       std::size_t c = body_column;
-      row[c++] = b->state.y - sim.surface();
-      row[c++] = b->state.vy;
+      row[c++] = b->keel().y - sim.surface();
+      row[c++] = b->keel_vy();
       row[c++] = b->force_x;
       row[c++] = b->force_y;
+      row[c++] = b->state.theta;
       for (const ProbeReading& r : sim.sensor_readings()) {
         row[c++] = r.pressure;
         row[c++] = r.weight;

@@ -180,6 +180,7 @@ const char* motion_name(MotionKind k) {
   switch (k) {
     case MotionKind::ConstantVelocity: return "constant_velocity";
     case MotionKind::ConstantAcceleration: return "constant_acceleration";
+    case MotionKind::FreeFall: return "free_fall";
   }
   return "constant_velocity";
 }
@@ -439,12 +440,22 @@ void read_wedge(Section& root, Scene& s, Loader& L) {
         s.motion.kind = MotionKind::ConstantVelocity;
       else if (kind == "constant_acceleration")
         s.motion.kind = MotionKind::ConstantAcceleration;
+      else if (kind == "free_fall")
+        s.motion.kind = MotionKind::FreeFall;
       else
         L.fail(m.key_name("kind"), "unknown motion " + quote(kind) +
-                                       "; expected one of constant_velocity, constant_acceleration");
+                                       "; expected one of constant_velocity, constant_acceleration, "
+                                       "free_fall");
     }
     m.number("velocity", s.motion.velocity, "a downward speed >= 0 in m/s", non_negative);
     m.number("acceleration", s.motion.acceleration, "a downward acceleration in m/s^2", any_finite);
+    m.number("body_density", s.motion.body_density,
+             "a density >= 0 in kg/m^3 (0 = the fluid's rho0)", non_negative);
+    m.number("body_mass", s.motion.body_mass,
+             "a mass per unit depth >= 0 in kg/m (0 = body_density x area)", non_negative);
+    m.boolean("rotation", s.motion.rotation);
+    m.number("angular_velocity", s.motion.angular_velocity,
+             "a rotation rate in rad/s (counter-clockwise)", any_finite);
   }
   {
     Section t = root.table("sensors");
@@ -456,6 +467,10 @@ void read_wedge(Section& root, Scene& s, Loader& L) {
 
 void check_wedge(Scene& s, Loader& L) {
   const WedgeGeometry& w = s.wedge;
+  if (s.motion.angular_velocity != 0.0 &&
+      !(s.motion.kind == MotionKind::FreeFall && s.motion.rotation))
+    L.fail("motion.angular_velocity", "expected 0 unless the body falls freely with rotation = "
+                                      "true, got " + show(s.motion.angular_velocity));
   const double half = 0.5 * w.breadth;
   const double keel = s.wedge_keel_x();
   if (keel - half < 0.0 || keel + half > s.tank.width)
@@ -467,6 +482,10 @@ void check_wedge(Scene& s, Loader& L) {
   if (s.motion.kind == MotionKind::ConstantVelocity && !(s.motion.velocity > 0.0))
     L.fail("motion.velocity", "expected a positive entry speed for constant_velocity, got " +
                                   show(s.motion.velocity));
+  if (s.motion.kind == MotionKind::FreeFall && w.drop_height > 0.0 && s.gravity >= 0.0 &&
+      !(s.motion.velocity > 0.0))
+    L.fail("physics.gravity", "expected downward gravity (or a start speed) to bring the falling "
+                              "wedge down to the water, got " + show(s.gravity));
   if (s.motion.kind == MotionKind::ConstantAcceleration && w.drop_height > 0.0 &&
       !(s.motion.velocity > 0.0 || s.motion.acceleration > 0.0))
     L.fail("motion.acceleration", "expected a downward acceleration or speed that brings the "
@@ -764,6 +783,8 @@ double Scene::sound_speed() const {
   if (kind == SceneKind::Wedge) {
     // The body's speed at contact: V, or v0 + a tau after falling the drop height.
     double v = motion.velocity;
+    if (motion.kind == MotionKind::FreeFall)
+      v = std::sqrt(motion.velocity * motion.velocity + 2.0 * g * wedge.drop_height);
     if (motion.kind == MotionKind::ConstantAcceleration)
       v = std::sqrt(std::max(0.0, motion.velocity * motion.velocity +
                                       2.0 * motion.acceleration * wedge.drop_height));
@@ -778,7 +799,8 @@ double Scene::contact_delay() const {
   if (kind != SceneKind::Wedge || wedge.drop_height <= 0.0) return 0.0;
   const double a = wedge.drop_height, v0 = motion.velocity;
   if (motion.kind == MotionKind::ConstantVelocity) return a / v0;
-  const double acc = motion.acceleration;
+  // Free fall in air: the fluid does not reach the body before contact.
+  const double acc = motion.kind == MotionKind::FreeFall ? std::abs(gravity) : motion.acceleration;
   if (std::abs(acc) < 1e-300) return a / v0;
   const double disc = v0 * v0 + 2.0 * acc * a;
   return (-v0 + std::sqrt(std::max(0.0, disc))) / acc;
@@ -813,6 +835,10 @@ std::string Scene::resolved_options() const {
     str("kind", motion_name(motion.kind));
     num("velocity", motion.velocity);
     num("acceleration", motion.acceleration);
+    num("body_density", motion.body_density);
+    num("body_mass", motion.body_mass);
+    flag("rotation", motion.rotation);
+    num("angular_velocity", motion.angular_velocity);
     o << "\n[sensors]\n";
     integer("count", sensors.count);
     num("offset", sensors.offset);

@@ -52,13 +52,22 @@ struct WedgeGeometry {
   int layers = 0;              // particle layers inward from the outline; 0 = fill the body
 };
 
-enum class MotionKind { ConstantVelocity, ConstantAcceleration };
+// Prescribed vertical motion (constant velocity or acceleration, thesis chapter 4), or free fall
+// under gravity and the fluid's force (chapter 5).
+enum class MotionKind { ConstantVelocity, ConstantAcceleration, FreeFall };
 
-// Prescribed vertical motion of the body (downward speeds positive).
+// The body's motion (downward speeds positive).
 struct BodyMotion {
   MotionKind kind = MotionKind::ConstantVelocity;
   double velocity = 1.0;      // entry speed V (constant velocity) or the speed at the start [m/s]
   double acceleration = 9.81;  // downward acceleration for constant_acceleration [m/s^2]
+  // Free fall: the body's mass per unit depth is body_mass, or body_density x its area when
+  // body_mass is 0. body_density 0 means the fluid's rho0, as in the thesis (which notes that its
+  // drop-test body is about 1676 kg/m^3: set that to give the body its true mass).
+  double body_density = 0.0;  // [kg/m^3]
+  double body_mass = 0.0;     // [kg/m]
+  bool rotation = false;      // let the body turn under the fluid's moment
+  double angular_velocity = 0.0;  // at the start, counter-clockwise [rad/s] (with rotation)
 };
 
 // Pressure sensors along the right face from keel to knuckle, read by Shepard interpolation of

@@ -131,16 +131,16 @@ EvaluationSummary Scheme::evaluate(Particles& P, const NeighbourList& list, bool
   return summary;
 }
 
-void Scheme::solid_force(const Particles& P, const NeighbourList& list, double& fx,
-                         double& fy) const {
+Scheme::SolidLoad Scheme::solid_force(const Particles& P, const NeighbourList& list, double ref_x,
+                                      double ref_y) const {
   constexpr auto fluid = static_cast<std::uint8_t>(Phase::Fluid);
   constexpr auto solid = static_cast<std::uint8_t>(Phase::Solid);
   const bool corrected = config_.gradient_correction, viscous = config_.viscosity;
   const double kv = config_.params.viscous_factor;
-  double sx = 0.0, sy = 0.0;
+  double sx = 0.0, sy = 0.0, tz = 0.0;
   with_kernel(config_.kernel, config_.h, [&](auto kernel) {
     const auto n = static_cast<std::int64_t>(P.size());
-#pragma omp parallel for reduction(+ : sx, sy) schedule(static)
+#pragma omp parallel for reduction(+ : sx, sy, tz) schedule(static)
     for (std::int64_t jj = 0; jj < n; ++jj) {
       const auto j = static_cast<std::uint32_t>(jj);
       if (P.phase[j] != solid) continue;
@@ -165,14 +165,15 @@ void Scheme::solid_force(const Particles& P, const NeighbourList& list, double& 
           ax += Pi * gx;
           ay += Pi * gy;
         }
+        // The body particle j takes -ax, -ay; its moment arm is r_j - c.
         sx -= ax;
         sy -= ay;
+        tz -= (P.x[j] - ref_x) * ay - (P.y[j] - ref_y) * ax;
       }
     }
     return 0;
   });
-  fx = sx;
-  fy = sy;
+  return SolidLoad{sx, sy, tz};
 }
 
 std::size_t detect_free_surface(Particles& P, double threshold) {

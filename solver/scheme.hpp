@@ -54,7 +54,12 @@ class Scheme {
   // The force per unit depth that the fluid exerts on the solid particles: minus the sum over
   // fluid particles i of the pair forces m_i a_ij from their solid neighbours j in (3.35), with
   // m_i = rho_i / psi_i, so that it is equal and opposite to what the fluid feels by construction.
-  void solid_force(const Particles& P, const NeighbourList& list, double& fx, double& fy) const;
+  // The moment is about the point (ref_x, ref_y).
+  struct SolidLoad {
+    double fx = 0.0, fy = 0.0, torque = 0.0;
+  };
+  SolidLoad solid_force(const Particles& P, const NeighbourList& list, double ref_x = 0.0,
+                        double ref_y = 0.0) const;
 
  private:
   using SumFn = void (*)(const Scheme&, Particles&, const NeighbourList&, bool);

@@ -76,11 +76,20 @@ Simulation::Simulation(const Scene& scene, Particles initial, const Box& domain)
       surface_(lattice_surface(scene)) {
   if (scene_.kind == SceneKind::Wedge) {
     const WedgeOutline outline = wedge_outline(scene_.wedge);
-    body_.emplace(Body{PrescribedMotion(scene_, surface_), outline,
+    std::vector<Point2> body_points;
+    for (std::size_t i = 0; i < P_.size(); ++i)
+      if (P_.phase[i] == static_cast<std::uint8_t>(Phase::Solid))
+        body_points.push_back({P_.body_x[i], P_.body_y[i]});
+    const double density =
+        scene_.motion.body_density > 0.0 ? scene_.motion.body_density : scene_.fluid.rho0;
+    body_.emplace(Body{PrescribedMotion(scene_, surface_),
+                       scene_.motion.kind == MotionKind::FreeFall, scene_.motion.rotation, outline,
+                       mass_properties(body_points, scene_.dx, density, scene_.motion.body_mass),
                        face_sensors(outline, scene_.sensors.count, scene_.sensors.offset * scene_.dx),
-                       BodyState{}, 0.0, 0.0});
-    body_->state = body_->motion.at(time_);
-    place_body(P_, body_->state);
+                       BodyState{}, 0.0, 0.0, 0.0});
+    body_->state = prescribed_state(time_);
+    if (body_->free && body_->rotation) body_->state.omega = scene_.motion.angular_velocity;
+    place_body(P_, body_->state, body_->mass.centroid);
   }
   P_.allocate_scratch(scheme_.fields());
   grid_ = CellGrid(domain_, scheme_.list_radius());
@@ -95,14 +104,50 @@ Simulation::Simulation(const Scene& scene, Particles initial, const Box& domain)
 }
 
 void Simulation::update_body_force() {
-  if (body_) scheme_.solid_force(P_, list_, body_->force_x, body_->force_y);
+  if (!body_) return;
+  const auto load = scheme_.solid_force(P_, list_, body_->state.x, body_->state.y);
+  body_->force_x = load.fx;
+  body_->force_y = load.fy;
+  body_->torque = load.torque;
+}
+
+BodyState Simulation::prescribed_state(double t) const {
+  // The keel's path, expressed for the centroid (no rotation).
+  BodyState s = body_->prescribed.at(t);
+  s.x += body_->mass.centroid.x;
+  s.y += body_->mass.centroid.y;
+  return s;
+}
+
+// Free fall: M du/dt = F + M g, I domega/dt = T, by the particles' predictor-corrector: the half
+// step from the loads at t^n, the full step (midpoint rule) from the loads at the half step.
+BodyState Simulation::free_body_step(const BodyState& n, double dt, double fraction) const {
+  const Body& b = *body_;
+  const double M = b.mass.mass;
+  BodyState s = n;
+  const double ax = b.rotation ? b.force_x / M : 0.0;  // vertical only unless it may turn
+  const double ay = b.force_y / M + scene_.gravity;
+  const double alpha = b.rotation ? b.torque / b.mass.inertia : 0.0;
+  const double h = fraction * dt;
+  s.vx = n.vx + h * ax;
+  s.vy = n.vy + h * ay;
+  s.omega = n.omega + h * alpha;
+  // Half step: r* = r^n + (dt/2) u*; full step: r^{n+1} = r^n + (dt/2)(u^n + u^{n+1}).
+  const double wn = fraction < 1.0 ? 0.0 : 0.5, ws = fraction < 1.0 ? 1.0 : 0.5;
+  s.x = n.x + h * (wn * n.vx + ws * s.vx);
+  s.y = n.y + h * (wn * n.vy + ws * s.vy);
+  s.theta = n.theta + h * (wn * n.omega + ws * s.omega);
+  return s;
 }
 
 std::vector<ProbeReading> Simulation::sensor_readings() const {
   std::vector<ProbeReading> out;
   if (!body_) return out;
+  const Point2 keel = body_->keel();
+  const double cs = std::cos(body_->state.theta), sn = std::sin(body_->state.theta);
   for (const FaceSensor& s : body_->sensors)
-    out.push_back(probe(body_->state.x + s.position.x, body_->state.y + s.position.y));
+    out.push_back(probe(keel.x + cs * s.position.x - sn * s.position.y,
+                        keel.y + sn * s.position.x + cs * s.position.y));
   return out;
 }
 
@@ -135,13 +180,18 @@ Health Simulation::step() {
   if (steps_ > 0) {
     update_neighbours();
     scheme_.evaluate(P_, list_, filter_now);
+    if (body_ && body_->free) update_body_force();  // the loads at t^n
   }
+  const BodyState body_n = body_ ? body_->state : BodyState{};
   const double dt = stable_dt();
   store_step_start(P_);
   // Two particles that each moved less than half the skin cannot have come within the support
   // unseen; otherwise the half-step evaluation gets lists of its own.
   const double moved = predictor_half_step(P_, dt, corrections_);
-  if (body_) place_body(P_, body_->motion.at(time_ + 0.5 * dt));
+  if (body_) {
+    body_->state = body_->free ? free_body_step(body_n, dt, 0.5) : prescribed_state(time_ + 0.5 * dt);
+    place_body(P_, body_->state, body_->mass.centroid);
+  }
   if (2.0 * moved > Scheme::kSkinOverH * h_) {
     update_neighbours(true);
     ++mid_step_rebuilds_;
@@ -151,8 +201,8 @@ Health Simulation::step() {
   corrector_full_step(P_, dt, corrections_);
   time_ += dt;
   if (body_) {
-    body_->state = body_->motion.at(time_);
-    place_body(P_, body_->state);
+    body_->state = body_->free ? free_body_step(body_n, dt, 1.0) : prescribed_state(time_);
+    place_body(P_, body_->state, body_->mass.centroid);
   }
   last_dt_ = dt;
   ++steps_;

@@ -38,13 +38,19 @@ struct ProbeReading {
   double weight = 0.0;
 };
 
-// A wedge scene's body: its motion and its pressure sensors.
+// A wedge scene's body: its motion, mass properties and pressure sensors.
 struct Body {
-  PrescribedMotion motion;
+  PrescribedMotion prescribed;  // the path of prescribed motions; the start of a free fall
+  bool free = false;            // free fall: integrated from the fluid's force and gravity
+  bool rotation = false;        // free fall with rotation (else vertical only)
   WedgeOutline outline;
+  MassProperties mass;
   std::vector<FaceSensor> sensors;  // in the wedge frame
-  BodyState state;
+  BodyState state;                  // of the centroid
   double force_x = 0.0, force_y = 0.0;  // fluid force on the body per unit depth [N/m]
+  double torque = 0.0;                  // the fluid's moment about the centroid [N m/m]
+  Point2 keel() const { return keel_position(state, mass.centroid); }
+  double keel_vy() const { return state.vy + state.omega * (keel().x - state.x); }
 };
 
 struct Health {
@@ -113,6 +119,8 @@ class Simulation {
   double surface_;
   std::optional<Body> body_;
   void update_body_force();
+  BodyState prescribed_state(double t) const;
+  BodyState free_body_step(const BodyState& n, double dt, double fraction) const;
 };
 
 }  // namespace slamsph
