@@ -516,6 +516,7 @@ void read_scheme(Section& root, Scene& s, Loader& L) {
   t.boolean("gradient_correction", o.gradient_correction);
   t.integer("density_filter_interval", o.density_filter_interval, "an integer >= 0 (0 = off)",
             [](int n) { return n >= 0; });
+  t.boolean("filter_free_surface", o.filter_free_surface);
   t.boolean("free_surface_correction", o.free_surface_correction);
   t.number("free_surface_threshold", o.free_surface_threshold, "a fraction strictly between 0 and 1",
            open_unit);
@@ -856,6 +857,7 @@ std::string Scene::resolved_options() const {
   num("h_over_dx", scheme.h_over_dx > 0.0 ? scheme.h_over_dx : default_h_over_dx(scheme.kernel));
   flag("gradient_correction", scheme.gradient_correction);
   integer("density_filter_interval", scheme.density_filter_interval);
+  flag("filter_free_surface", scheme.filter_free_surface);
   flag("free_surface_correction", scheme.free_surface_correction);
   num("free_surface_threshold", scheme.free_surface_threshold);
   num("free_surface_epsilon", scheme.free_surface_epsilon);

@@ -101,7 +101,19 @@ FieldSet Scheme::fields() const {
 
 void Scheme::kernel_sums(Particles& P, const NeighbourList& list, bool filter_now) const {
   sums_(*this, P, list, filter_now && config_.density_filter);
-  if (filter_now && config_.density_filter) P.rho.swap(P.rho_filtered);
+  if (!(filter_now && config_.density_filter)) return;
+  if (!config_.filter_free_surface) {
+    // Near the free surface the Shepard average (3.39) sees only the denser water below, so it
+    // raises the density of the surface particles every time it runs: they repel each other,
+    // the surface layers drift apart and the water inflates (a still 1.0 m x 0.5 m tank gained
+    // 10 % in sum rho V over 2 s). Particles with an incomplete support keep their density.
+    std::uint16_t max_count = 0;
+    for (std::uint16_t c : P.neighbours) max_count = std::max(max_count, c);
+    const double limit = config_.free_surface_threshold * max_count;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.neighbours[i] < limit) P.rho_filtered[i] = P.rho[i];
+  }
+  P.rho.swap(P.rho_filtered);
 }
 
 void Scheme::pressure(Particles& P) const {

@@ -16,6 +16,7 @@ struct SchemeConfig {
   double h = 0.0266;
   bool gradient_correction = true;
   bool density_filter = true;  // whether the filter ever runs (its interval is the caller's)
+  bool filter_free_surface = false;  // apply (3.39) to free-surface particles too
   bool free_surface = true;    // detection + (3.40)
   double free_surface_threshold = 0.65;
   bool shifting = true;

@@ -18,6 +18,7 @@ SchemeConfig scheme_config(const Scene& s) {
   c.h = s.smoothing_length();
   c.gradient_correction = s.scheme.gradient_correction;
   c.density_filter = s.scheme.density_filter_interval > 0;
+  c.filter_free_surface = s.scheme.filter_free_surface;
   c.free_surface = s.scheme.free_surface_correction;
   c.free_surface_threshold = s.scheme.free_surface_threshold;
   c.shifting = s.scheme.shifting;
@@ -88,7 +89,19 @@ Simulation::Simulation(const Scene& scene, Particles initial, const Box& domain)
                        face_sensors(outline, scene_.sensors.count, scene_.sensors.offset * scene_.dx),
                        BodyState{}, 0.0, 0.0, 0.0});
     body_->state = prescribed_state(time_);
-    if (body_->free && body_->rotation) body_->state.omega = scene_.motion.angular_velocity;
+    if (body_->free) {
+      // A free body starts where its particles are (a prepared set may put it anywhere), at rest
+      // or with the start speed, turning at the start rate if it may turn.
+      for (std::size_t i = 0; i < P_.size(); ++i)
+        if (P_.phase[i] == static_cast<std::uint8_t>(Phase::Solid)) {
+          body_->state.x = P_.x[i] - P_.body_x[i] + body_->mass.centroid.x;
+          body_->state.y = P_.y[i] - P_.body_y[i] + body_->mass.centroid.y;
+          break;
+        }
+      body_->state.vx = 0.0;
+      body_->state.vy = -scene_.motion.velocity;
+      if (body_->rotation) body_->state.omega = scene_.motion.angular_velocity;
+    }
     place_body(P_, body_->state, body_->mass.centroid);
   }
   P_.allocate_scratch(scheme_.fields());

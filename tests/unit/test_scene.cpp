@@ -117,7 +117,8 @@ TEST(Scene, LoadsShippedCase) {
   EXPECT_TRUE(s.scheme.free_surface_correction);
   EXPECT_TRUE(s.scheme.shifting);
   EXPECT_TRUE(s.scheme.viscosity);
-  EXPECT_EQ(s.scheme.density_filter_interval, 1);
+  EXPECT_EQ(s.scheme.density_filter_interval, 30);
+  EXPECT_FALSE(s.scheme.filter_free_surface);
   EXPECT_DOUBLE_EQ(s.run.end_time, 1.0);
   EXPECT_DOUBLE_EQ(s.output.snapshot_interval, 0.1);
   EXPECT_EQ(s.output.directory, "runs");

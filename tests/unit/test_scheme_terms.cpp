@@ -1,6 +1,7 @@
 // The scheme's terms on lattices, against what the mathematics says they must give.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -128,7 +129,9 @@ TEST(DensityFilter, SmoothsANoisyField) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (double& r : P.rho) r = 1000.0 + u(rng);
-  const Scheme scheme(quintic_config(dx), kEos);
+  SchemeConfig c = quintic_config(dx);
+  c.filter_free_surface = true;  // the Shepard average itself, everywhere
+  const Scheme scheme(c, kEos);
   P.allocate_scratch(scheme.fields());
   CellGrid grid(lattice_box(n, dx), scheme.list_radius());
   grid.sort(P);
@@ -203,4 +206,36 @@ TEST(ParticleShifting, PushesACrowdedParticleAway) {
       EXPECT_LT(P.shift_x[i], 0.0);
       EXPECT_NEAR(P.shift_y[i], 0.0, 1e-12);
     }
+}
+
+TEST(DensityFilter, LeavesFreeSurfaceParticlesAlone) {
+  // By default (3.39) skips particles whose neighbour count is below the free-surface threshold:
+  // on a square patch those are the edge particles, which keep their density exactly.
+  const int n = 20;
+  const double dx = 0.01;
+  Particles P = square_lattice(n, dx);
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (double& r : P.rho) r = 1000.0 + u(rng);
+  const std::vector<double> before = P.rho;
+  const Scheme scheme(quintic_config(dx), kEos);
+  P.allocate_scratch(scheme.fields());
+  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
+  grid.sort(P);
+  NeighbourList list;
+  list.build(P, grid, scheme.list_radius());
+  scheme.kernel_sums(P, list, true);
+  std::uint16_t max_count = 0;
+  for (auto c : P.neighbours) max_count = std::max(max_count, c);
+  int kept = 0, filtered = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.neighbours[i] < 0.65 * max_count) {
+      EXPECT_EQ(P.rho[i], before[P.id[i]]);
+      ++kept;
+    } else {
+      filtered += P.rho[i] != before[P.id[i]];
+    }
+  }
+  EXPECT_GT(kept, 0);
+  EXPECT_GT(filtered, 100);
 }
