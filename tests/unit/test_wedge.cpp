@@ -134,3 +134,20 @@ TEST(Wedge, BodyParticlesMoveRigidlyWithThePrescribedVelocity) {
   // Still out of reach of the water: no fluid force at all.
   EXPECT_EQ(b->force_y, 0.0);
 }
+
+TEST(Wedge, TankScenesCarryNoBody) {
+  // A scene without a solid allocates no body fields and runs no body pass: no body-frame
+  // offsets, no Body, no solid particles, and the scheme's fields are those of the tank alone.
+  Scene s;
+  s.name = "tank";
+  s.dx = 0.05;
+  s.tank.width = 1.0;
+  s.tank.height = 1.0;
+  s.tank.water_depth = 0.5;
+  Simulation sim(s);
+  EXPECT_EQ(sim.body(), nullptr);
+  EXPECT_TRUE(sim.particles().body_x.empty());
+  EXPECT_TRUE(sim.particles().body_y.empty());
+  EXPECT_EQ(sim.particles().count(Phase::Solid), 0u);
+  EXPECT_TRUE(sim.sensor_readings().empty());
+}
