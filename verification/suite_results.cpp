@@ -564,7 +564,7 @@ std::string gnuplot_script(const Figure& f, const PreparedFigure& p, const fs::p
   s += "set ylabel " + gp_quote(f.ylabel) + "\n";
   s += "set grid\n";
   s += "set pointsize 1.3\n";
-  s += "set key top right box opaque\n";
+  s += "set key outside right top vertical box\n";
   if (f.logx) s += "set logscale x\n";
   if (f.logy) s += "set logscale y\n";
   for (std::size_t i = 0; i < p.series.size(); ++i) {

@@ -32,3 +32,12 @@ foreach(source ${SLAMSPH_VERIFICATION_TEST_SUITES})
     COMMAND verification_tests --run_test=${suite} --log_level=message --report_level=short)
   set_tests_properties(verification.${suite} PROPERTIES LABELS verification TIMEOUT ${timeout})
 endforeach()
+
+# Free fall (test_free_fall.cpp): verification.free_fall is the coarse 20 mm pair of runs (about a
+# minute); verification.free_fall_acceptance runs 10 mm against momentum theory (label acceptance).
+set_tests_properties(verification.free_fall PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+set_tests_properties(verification.rigid_body PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+add_test(NAME verification.free_fall_acceptance
+  COMMAND verification_tests --run_test=free_fall_acceptance --log_level=message --report_level=short)
+set_tests_properties(verification.free_fall_acceptance PROPERTIES LABELS acceptance TIMEOUT 3600
+  ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
