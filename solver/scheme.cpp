@@ -99,6 +99,12 @@ FieldSet Scheme::fields() const {
   return f;
 }
 
+std::uint16_t largest_neighbour_count(const Particles& P) {
+  std::uint16_t max_count = 0;
+  for (std::uint16_t c : P.neighbours) max_count = std::max(max_count, c);
+  return max_count;
+}
+
 void Scheme::kernel_sums(Particles& P, const NeighbourList& list, bool filter_now) const {
   sums_(*this, P, list, filter_now && config_.density_filter);
   if (!(filter_now && config_.density_filter)) return;
@@ -107,9 +113,7 @@ void Scheme::kernel_sums(Particles& P, const NeighbourList& list, bool filter_no
     // raises the density of the surface particles every time it runs: they repel each other,
     // the surface layers drift apart and the water inflates (a still 1.0 m x 0.5 m tank gained
     // 10 % in sum rho V over 2 s). Particles with an incomplete support keep their density.
-    std::uint16_t max_count = 0;
-    for (std::uint16_t c : P.neighbours) max_count = std::max(max_count, c);
-    const double limit = config_.free_surface_threshold * max_count;
+    const double limit = config_.free_surface_threshold * largest_neighbour_count(P);
     for (std::size_t i = 0; i < P.size(); ++i)
       if (P.neighbours[i] < limit) P.rho_filtered[i] = P.rho[i];
   }
@@ -189,9 +193,7 @@ Scheme::SolidLoad Scheme::solid_force(const Particles& P, const NeighbourList& l
 }
 
 std::size_t detect_free_surface(Particles& P, double threshold) {
-  std::uint16_t max_count = 0;
-  for (std::uint16_t c : P.neighbours) max_count = std::max(max_count, c);
-  const double limit = threshold * max_count;
+  const double limit = threshold * largest_neighbour_count(P);
   std::size_t n_surface = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {
     const bool surface =

@@ -26,6 +26,8 @@ struct VelocityAverage {
   }
 };
 
+// The largest neighbour count in the domain: the reference of the 65 % rule.
+std::uint16_t largest_neighbour_count(const Particles& P);
 // Marks fluid particles with fewer than threshold * (largest count) neighbours; returns how many.
 std::size_t detect_free_surface(Particles& P, double threshold);
 
