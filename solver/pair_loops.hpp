@@ -24,10 +24,11 @@ struct KernelPair {
   double rx, ry, r, w;
 };
 
-// r_ij, 1 / |r_ij|^2 and the (possibly corrected) kernel gradient grad_i W_ij.
+// r_ij, 1 / |r_ij|^2, the (possibly corrected) kernel gradient grad_i W_ij and the plain one.
 struct GradientPair {
   std::uint32_t i, j;
   double rx, ry, inv_r2, gx, gy;
+  double wx, wy;  // uncorrected grad_i W_ij (antisymmetric in i, j)
 };
 
 // Which particles a pass visits.
@@ -142,13 +143,13 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
     }
     for (std::size_t k = 0; k < m; ++k) {
       const double rx = brx[k], ry = bry[k], f = bf[k];
-      double gx = f * rx, gy = f * ry;
+      const double wx = f * rx, wy = f * ry;
+      double gx = wx, gy = wy;
       if constexpr (Corrected) {
-        const double cx = l00 * gx + l01 * gy, cy = l10 * gx + l11 * gy;
-        gx = cx;
-        gy = cy;
+        gx = l00 * wx + l01 * wy;
+        gy = l10 * wx + l11 * wy;
       }
-      const GradientPair q{i, nb[k], rx, ry, binv[k], gx, gy};
+      const GradientPair q{i, nb[k], rx, ry, binv[k], gx, gy, wx, wy};
       std::apply([&](auto&... t) { (t.pair(P, q), ...); }, terms);
     }
   }

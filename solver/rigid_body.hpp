@@ -26,6 +26,10 @@ class PrescribedMotion {
   // The keel's position and velocity at time t (rotation zero).
   BodyState at(double t) const;
   double contact_speed() const { return v_contact_; }
+  // d(vy)/dt of the keel (downward acceleration is negative).
+  double vertical_acceleration() const {
+    return kind_ == MotionKind::ConstantAcceleration ? -acceleration_ : 0.0;
+  }
 
  private:
   MotionKind kind_;

@@ -514,6 +514,7 @@ void read_scheme(Section& root, Scene& s, Loader& L) {
   t.number("h_over_dx", o.h_over_dx, "0 (the kernel's default) or a ratio h/dx in [0.5, 3]",
            [](double x) { return x == 0.0 || (x >= 0.5 && x <= 3.0); });
   t.boolean("gradient_correction", o.gradient_correction);
+  t.boolean("correct_pressure_gradient", o.correct_pressure_gradient);
   t.integer("density_filter_interval", o.density_filter_interval, "an integer >= 0 (0 = off)",
             [](int n) { return n >= 0; });
   t.boolean("filter_free_surface", o.filter_free_surface);
@@ -525,6 +526,16 @@ void read_scheme(Section& root, Scene& s, Loader& L) {
   t.boolean("shifting", o.shifting);
   t.number("shifting_coefficient", o.shifting_coefficient, "a number >= 0", non_negative);
   t.boolean("viscosity", o.viscosity);
+  std::string wall;
+  if (t.string("wall_pressure", wall)) {
+    if (wall == "continuity")
+      o.wall_pressure = WallPressure::Continuity;
+    else if (wall == "extrapolated")
+      o.wall_pressure = WallPressure::Extrapolated;
+    else
+      L.fail(t.key_name("wall_pressure"),
+             "unknown wall pressure " + quote(wall) + "; expected \"continuity\" or \"extrapolated\"");
+  }
   t.number("cfl", o.cfl, "a CFL number in (0, 10]", [](double x) { return x > 0.0 && x <= 10.0; });
 }
 
@@ -768,6 +779,10 @@ Scene read_document(Value doc, const std::string& path, const std::vector<std::s
 
 }  // namespace
 
+std::string to_string(WallPressure w) {
+  return w == WallPressure::Continuity ? "continuity" : "extrapolated";
+}
+
 // h = h_over_dx * dx, with h_over_dx = 0 meaning the kernel's default.
 double Scene::smoothing_length() const {
   const double ratio = scheme.h_over_dx > 0.0 ? scheme.h_over_dx : default_h_over_dx(scheme.kernel);
@@ -856,6 +871,7 @@ std::string Scene::resolved_options() const {
   str("kernel", to_string(scheme.kernel));
   num("h_over_dx", scheme.h_over_dx > 0.0 ? scheme.h_over_dx : default_h_over_dx(scheme.kernel));
   flag("gradient_correction", scheme.gradient_correction);
+  flag("correct_pressure_gradient", scheme.correct_pressure_gradient);
   integer("density_filter_interval", scheme.density_filter_interval);
   flag("filter_free_surface", scheme.filter_free_surface);
   flag("free_surface_correction", scheme.free_surface_correction);
@@ -864,6 +880,7 @@ std::string Scene::resolved_options() const {
   flag("shifting", scheme.shifting);
   num("shifting_coefficient", scheme.shifting_coefficient);
   flag("viscosity", scheme.viscosity);
+  str("wall_pressure", to_string(scheme.wall_pressure));
   num("cfl", scheme.cfl);
 
   o << "\n[run]\n";

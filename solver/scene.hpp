@@ -85,10 +85,23 @@ struct FluidProperties {
   double viscosity = 1e-6;  // kinematic viscosity nu [m^2/s]
 };
 
+enum class WallPressure { Continuity, Extrapolated };
+std::string to_string(WallPressure w);
+
 struct SchemeOptions {
   KernelType kernel = KernelType::Quintic;
   double h_over_dx = 0.0;  // 0 = the kernel's default (quintic 1.33)
   bool gradient_correction = true;      // (3.37-3.38)
+  // (3.37) in the pressure term of (3.35) as well, as the thesis has it. The corrected gradient
+  // L_i grad W_ij is not antisymmetric in i and j, so the pressure pair forces are not equal and
+  // opposite and the scheme neither conserves momentum nor keeps still water still. Measured with
+  // extrapolated walls on the 1.0 m x 0.5 m tank over 2 s (kinetic energy of the last quarter
+  // over the quarter before; time-mean probe error in rho g H): corrected, 1.30 at dx = 20 mm and
+  // 1.60 at 10 mm, with -1.1 % and -0.5 %; plain, 0.83 at 20 mm with +2.0 %. On the 30 deg
+  // wedge at dx = 10 mm the plain pressure gradient puts the Cp peak at zeta 0.41 (similarity
+  // 0.424) against 0.21 corrected, relative L2 0.127 against 0.151 (20 deg: peak -13 % against
+  // -18 %, L2 0.24 against 0.19). Continuity (3.34) and the viscous term keep the correction.
+  bool correct_pressure_gradient = false;
   // (3.39) every N steps; 0 = off. The thesis filters in every sub-step; measured on a still
   // 1.0 m x 0.5 m tank at dx = 20 mm over 1 s, that lets kinetic energy reach 0.29 J/m and the
   // mass sum rho V grow 4 %, while every 30 steps (the usual Shepard practice, e.g. Colagrossi &
@@ -107,6 +120,15 @@ struct SchemeOptions {
   // and +8.7 % in sum rho V; C = 0.1 0.029 J/m and +0.29 %; C = 0.01 0.026 J/m and +0.07 %.
   double shifting_coefficient = 0.01;
   bool viscosity = true;                 // viscous term of (3.35) with (3.36)
+  // How wall and body particles get their pressure. The thesis evolves their density by (3.34)
+  // like the fluid's (Continuity). Left unfiltered, the walls' own acoustic mode grows (its rms
+  // pressure 0.65 % -> 3.1 % of rho g H over 2 s in a still tank) and the wedge's particles
+  // drift to Cp between -12 and +73 within a few hundred steps, so that the water stands off the
+  // face by about 0.7 dx; filtered like the fluid, each wall column above the water averages
+  // itself to the density below (2.5 kPa of spurious pressure within 0.5 s). Extrapolated sets
+  // them in every evaluation from their fluid neighbours, with the hydrostatic and body
+  // acceleration terms of Adami, Hu & Adams (2012, J. Comput. Phys. 231, eq. 27).
+  WallPressure wall_pressure = WallPressure::Extrapolated;
   double cfl = 0.1;                      // acoustic CFL of (3.45)
 };
 

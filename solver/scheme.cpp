@@ -61,11 +61,27 @@ void correction_variant(const Scheme& scheme, Particles& P, const NeighbourList&
                                                     scheme.config().params);
 }
 
-template <class K, bool Corrected, bool Viscous>
+template <class K, bool Corrected, bool Viscous, bool CorrectedPressure>
 void forces_variant(const Scheme& scheme, Particles& P, const NeighbourList& list) {
   // Walls are fixed: only their density evolves (3.34); their velocity stays zero (no slip).
-  GradientPass<Corrected, K, SchemeParams, std::tuple<Continuity, Momentum<Viscous>>,
+  GradientPass<Corrected, K, SchemeParams,
+               std::tuple<Continuity, Momentum<Viscous, CorrectedPressure>>,
                std::tuple<Continuity>>::run(K(scheme.config().h), list, P, scheme.config().params);
+}
+
+// The compiled force variants of one kernel: correction (none, continuity only, continuity and
+// pressure) x viscosity (none, uniform).
+template <class K, bool Corrected, bool CorrectedPressure>
+Scheme::PassFn pick_viscosity(const SchemeConfig& c) {
+  if (c.viscosity) return &forces_variant<K, Corrected, true, CorrectedPressure>;
+  return &forces_variant<K, Corrected, false, CorrectedPressure>;
+}
+
+template <class K>
+Scheme::PassFn pick_forces(const SchemeConfig& c) {
+  if (!c.gradient_correction) return pick_viscosity<K, false, false>(c);
+  if (c.correct_pressure_gradient) return pick_viscosity<K, true, true>(c);
+  return pick_viscosity<K, true, false>(c);
 }
 
 }  // namespace
@@ -82,10 +98,7 @@ Scheme::Scheme(const SchemeConfig& config, const TaitEquationOfState& eos)
     else
       sums_ = &sums_variant<K, false, false>;
     correction_ = &correction_variant<K>;
-    if (config.gradient_correction)
-      forces_ = config.viscosity ? &forces_variant<K, true, true> : &forces_variant<K, true, false>;
-    else
-      forces_ = config.viscosity ? &forces_variant<K, false, true> : &forces_variant<K, false, false>;
+    forces_ = pick_forces<K>(config);
     return 0;
   });
 }
@@ -136,12 +149,25 @@ void Scheme::gradient_correction(Particles& P, const NeighbourList& list) const 
 
 void Scheme::forces(Particles& P, const NeighbourList& list) const { forces_(*this, P, list); }
 
-EvaluationSummary Scheme::evaluate(Particles& P, const NeighbourList& list, bool filter_now) const {
+void Scheme::wall_pressure(Particles& P, const NeighbourList& list, double body_ax,
+                           double body_ay) const {
+  if (!config_.extrapolated_wall_pressure) return;
+  const BoundaryAcceleration a{0.0, config_.params.gravity, body_ax, body_ay};
+  with_kernel(config_.kernel, config_.h, [&](auto kernel) {
+    extrapolate_wall_pressure(kernel, list, P, eos_, a);
+    return 0;
+  });
+}
+
+EvaluationSummary Scheme::evaluate(Particles& P, const NeighbourList& list, bool filter_now,
+                                   double body_ax, double body_ay) const {
   EvaluationSummary summary;
   kernel_sums(P, list, filter_now);
   if (config_.free_surface)
     summary.free_surface_particles = detect_free_surface(P, config_.free_surface_threshold);
   pressure(P);
+  wall_pressure(P, list, body_ax, body_ay);
+
   gradient_correction(P, list);
   forces(P, list);
   return summary;
@@ -152,6 +178,7 @@ Scheme::SolidLoad Scheme::solid_force(const Particles& P, const NeighbourList& l
   constexpr auto fluid = static_cast<std::uint8_t>(Phase::Fluid);
   constexpr auto solid = static_cast<std::uint8_t>(Phase::Solid);
   const bool corrected = config_.gradient_correction, viscous = config_.viscosity;
+  const bool corrected_pressure = corrected && config_.correct_pressure_gradient;
   const double kv = config_.params.viscous_factor;
   double sx = 0.0, sy = 0.0, tz = 0.0;
   with_kernel(config_.kernel, config_.h, [&](auto kernel) {
@@ -167,14 +194,16 @@ Scheme::SolidLoad Scheme::solid_force(const Particles& P, const NeighbourList& l
         const double r2 = rx * rx + ry * ry;
         if (r2 == 0.0) continue;
         const double r = std::sqrt(r2), f = kernel.F(r, 1.0 / r);
-        double gx = f * rx, gy = f * ry;  // grad_i W_ij
+        const double wx = f * rx, wy = f * ry;  // grad_i W_ij
+        double gx = wx, gy = wy;
         if (corrected) {
-          const double cx = P.L00[i] * gx + P.L01[i] * gy, cy = P.L10[i] * gx + P.L11[i] * gy;
-          gx = cx;
-          gy = cy;
+          gx = P.L00[i] * wx + P.L01[i] * wy;
+          gy = P.L10[i] * wx + P.L11[i] * wy;
         }
+        // The same gradients as Momentum: corrected unless the pressure term is left plain.
+        const double pgx = corrected_pressure ? gx : wx, pgy = corrected_pressure ? gy : wy;
         const double pij = P.p_over_psi2[i] + P.p_over_psi2[j];
-        double ax = -pij * gx, ay = -pij * gy;  // m_i times the pressure acceleration
+        double ax = -pij * pgx, ay = -pij * pgy;  // m_i times the pressure acceleration
         if (viscous) {
           const double Pi = ((P.vx[i] - P.vx[j]) * rx + (P.vy[i] - P.vy[j]) * ry) / r2 *
                             P.volume[j] * kv * P.rho[i] / P.psi[i];

@@ -8,6 +8,7 @@
 #include "solver/kernel.hpp"
 #include "solver/particles.hpp"
 #include "solver/terms/scheme_params.hpp"
+#include "solver/terms/wall_pressure.hpp"
 
 namespace slamsph {
 
@@ -15,12 +16,14 @@ struct SchemeConfig {
   KernelType kernel = KernelType::Quintic;
   double h = 0.0266;
   bool gradient_correction = true;
+  bool correct_pressure_gradient = true;  // (3.37) in the pressure term of (3.35) too
   bool density_filter = true;  // whether the filter ever runs (its interval is the caller's)
   bool filter_free_surface = false;  // apply (3.39) to free-surface particles too
   bool free_surface = true;    // detection + (3.40)
   double free_surface_threshold = 0.65;
   bool shifting = true;
   bool viscosity = true;
+  bool extrapolated_wall_pressure = true;  // walls and body: Adami (2012); else (3.34) as the fluid
   SchemeParams params;
 };
 
@@ -45,11 +48,15 @@ class Scheme {
   // One evaluation of the right-hand side at the particles' current state: number density and
   // kernel sums, the density filter (when `filter_now`, replacing rho in place), free-surface
   // detection, pressure (3.33), gradient correction, then continuity and momentum rates.
-  EvaluationSummary evaluate(Particles& P, const NeighbourList& list, bool filter_now) const;
+  // `boundary` is what the wall pressure extrapolation needs (gravity is the scheme's own).
+  EvaluationSummary evaluate(Particles& P, const NeighbourList& list, bool filter_now,
+                             double body_ax = 0.0, double body_ay = 0.0) const;
 
   // The variant's parts, also callable alone (tests, benchmarks).
   void kernel_sums(Particles& P, const NeighbourList& list, bool filter_now) const;
   void pressure(Particles& P) const;  // p and p / psi^2 from rho and psi
+  // Wall and body pressure from the fluid (when configured), after pressure().
+  void wall_pressure(Particles& P, const NeighbourList& list, double body_ax, double body_ay) const;
   void gradient_correction(Particles& P, const NeighbourList& list) const;
   void forces(Particles& P, const NeighbourList& list) const;  // (3.34) and (3.35)
   // The force per unit depth that the fluid exerts on the solid particles: minus the sum over
@@ -64,7 +71,11 @@ class Scheme {
 
  private:
   using SumFn = void (*)(const Scheme&, Particles&, const NeighbourList&, bool);
+
+ public:
   using PassFn = void (*)(const Scheme&, Particles&, const NeighbourList&);
+
+ private:
   SchemeConfig config_;
   TaitEquationOfState eos_;
   double support_;

@@ -17,12 +17,14 @@ SchemeConfig scheme_config(const Scene& s) {
   c.kernel = s.scheme.kernel;
   c.h = s.smoothing_length();
   c.gradient_correction = s.scheme.gradient_correction;
+  c.correct_pressure_gradient = s.scheme.correct_pressure_gradient;
   c.density_filter = s.scheme.density_filter_interval > 0;
   c.filter_free_surface = s.scheme.filter_free_surface;
   c.free_surface = s.scheme.free_surface_correction;
   c.free_surface_threshold = s.scheme.free_surface_threshold;
   c.shifting = s.scheme.shifting;
   c.viscosity = s.scheme.viscosity && s.fluid.viscosity > 0.0;
+  c.extrapolated_wall_pressure = s.scheme.wall_pressure == WallPressure::Extrapolated;
   c.params.viscous_factor = 8.0 * s.fluid.viscosity;  // K = 2 (n + 2), n = 2
   c.params.gravity = s.gravity;
   c.params.shifting_coefficient = s.scheme.shifting_coefficient;
@@ -111,7 +113,7 @@ Simulation::Simulation(const Scene& scene, Particles initial, const Box& domain)
       scene_.scheme.free_surface_correction ? scene_.scheme.free_surface_epsilon : 0.0;
   corrections_.shifting = scene_.scheme.shifting;
   // Rates at t = 0, so that the first step and its dt see the initial state.
-  scheme_.evaluate(P_, list_, false);
+  evaluate(false);
   update_body_force();
   initial_dt_ = stable_dt();
 }
@@ -122,6 +124,18 @@ void Simulation::update_body_force() {
   body_->force_x = load.fx;
   body_->force_y = load.fy;
   body_->torque = load.torque;
+}
+
+Point2 Simulation::body_acceleration() const {
+  if (!body_) return {0.0, 0.0};
+  if (!body_->free) return {0.0, body_->prescribed.vertical_acceleration()};
+  const double M = body_->mass.mass;
+  return {body_->rotation ? body_->force_x / M : 0.0, body_->force_y / M + scene_.gravity};
+}
+
+void Simulation::evaluate(bool filter_now) {
+  const Point2 a = body_acceleration();
+  scheme_.evaluate(P_, list_, filter_now, a.x, a.y);
 }
 
 BodyState Simulation::prescribed_state(double t) const {
@@ -192,7 +206,7 @@ Health Simulation::step() {
                           (steps_ + 1) % scene_.scheme.density_filter_interval == 0;
   if (steps_ > 0) {
     update_neighbours();
-    scheme_.evaluate(P_, list_, filter_now);
+    evaluate(filter_now);
     if (body_ && body_->free) update_body_force();  // the loads at t^n
   }
   const BodyState body_n = body_ ? body_->state : BodyState{};
@@ -209,7 +223,7 @@ Health Simulation::step() {
     update_neighbours(true);
     ++mid_step_rebuilds_;
   }
-  scheme_.evaluate(P_, list_, filter_now);
+  evaluate(filter_now);
   update_body_force();  // at the half step, where the corrector's rates are
   corrector_full_step(P_, dt, corrections_);
   time_ += dt;

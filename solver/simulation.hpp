@@ -119,6 +119,10 @@ class Simulation {
   double surface_;
   std::optional<Body> body_;
   void update_body_force();
+  // The body's acceleration (for the wall pressure's inertial term): prescribed, or from the
+  // latest fluid load and gravity for a free body.
+  Point2 body_acceleration() const;
+  void evaluate(bool filter_now);
   BodyState prescribed_state(double t) const;
   BodyState free_body_step(const BodyState& n, double dt, double fraction) const;
 };

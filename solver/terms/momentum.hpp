@@ -12,17 +12,26 @@
 
 namespace slamsph {
 
-template <bool Viscous>
+// CorrectedPressure: the pressure term takes the corrected gradient L_i grad W_ij as in the thesis
+// (3.37 applied to 3.35); otherwise the plain, antisymmetric one, with which the pair forces are
+// equal and opposite and the scheme conserves momentum (and does not feed energy into still
+// water; see solver/scene.hpp).
+template <bool Viscous, bool CorrectedPressure = true>
 struct Momentum {
   double ux, uy, pi_term, px = 0.0, py = 0.0, vx = 0.0, vy = 0.0;
   double viscous_factor, gravity;
   Momentum(const Particles& P, std::uint32_t i, const SchemeParams& s)
-      : ux(P.vx[i]), uy(P.vy[i]), pi_term(P.p_over_psi2[i]), viscous_factor(s.viscous_factor),
-        gravity(s.gravity) {}
+      : ux(P.vx[i]), uy(P.vy[i]), pi_term(P.p_over_psi2[i]),
+        viscous_factor(s.viscous_factor), gravity(s.gravity) {}
   void pair(const Particles& P, const GradientPair& q) {
     const double pij = pi_term + P.p_over_psi2[q.j];
-    px += pij * q.gx;
-    py += pij * q.gy;
+    if constexpr (CorrectedPressure) {
+      px += pij * q.gx;
+      py += pij * q.gy;
+    } else {
+      px += pij * q.wx;
+      py += pij * q.wy;
+    }
     if constexpr (Viscous) {
       const double Pi = ((ux - P.vx[q.j]) * q.rx + (uy - P.vy[q.j]) * q.ry) * q.inv_r2 * P.volume[q.j];
       vx += Pi * q.gx;

@@ -2,6 +2,8 @@
 // The numbers the pair terms need, resolved once from the scene.
 namespace slamsph {
 
+inline constexpr double kViscousK = 8.0;  // K = 2 (n + 2) of (3.35) in 2-D
+
 struct SchemeParams {
   double viscous_factor = 0.0;       // K nu, K = 2 (n + 2) = 8 in 2-D, of (3.35)
   double gravity = 0.0;              // vertical body acceleration g [m/s^2]

@@ -239,3 +239,145 @@ TEST(DensityFilter, LeavesFreeSurfaceParticlesAlone) {
   EXPECT_GT(kept, 0);
   EXPECT_GT(filtered, 100);
 }
+
+namespace {
+// Fluid over the top rows of a square lattice, the bottom `wall_rows` rows turned into walls.
+Particles tank_bottom(int n, double dx, int wall_rows, double jitter) {
+  Particles P = square_lattice(n, dx, jitter);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.y[i] < wall_rows * dx) P.phase[i] = static_cast<std::uint8_t>(Phase::Wall);
+  return P;
+}
+}  // namespace
+
+TEST(WallPressure, ExtrapolationHoldsTheHydrostaticPressureAtTheWalls) {
+  // Fluid pressure rho0 g (H - y) set exactly; each fluid term of the extrapolation is then
+  // p_f + rho_f g (y_f - y_w) = rho0 g (H - y_w) + (rho_f - rho0) g (y_f - y_w), so the wall
+  // pressure is hydrostatic up to the compressibility of rho_f: |rho_f / rho0 - 1| <= g H / c0^2
+  // (linearised Tait) over |y_f - y_w| <= 3h, on perturbed particles too.
+  const int n = 30, wall_rows = 4;
+  const double dx = 0.01, g = 9.81, H = n * dx;
+  Particles P = tank_bottom(n, dx, wall_rows, 0.2);
+  SchemeConfig c = quintic_config(dx);
+  c.params.gravity = -g;
+  const Scheme scheme(c, kEos);
+  P.allocate_scratch(scheme.fields());
+  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
+  grid.sort(P);
+  NeighbourList list;
+  list.build(P, grid, scheme.list_radius());
+  for (std::size_t i = 0; i < P.size(); ++i) P.rho[i] = kEos.density(1000.0 * g * (H - P.y[i]));
+  scheme.kernel_sums(P, list, false);
+  scheme.pressure(P);
+  for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = 1000.0 * g * (H - P.y[i]);
+  scheme.wall_pressure(P, list, 0.0, 0.0);
+  const double bound = 1000.0 * (g * H / (kEos.c0 * kEos.c0)) * g * 3.0 * c.h;
+  const QuinticKernel k(c.h);
+  int walls = 0, wetted = 0;
+  for (std::uint32_t i = 0; i < P.size(); ++i) {
+    if (P.phase[i] != static_cast<std::uint8_t>(Phase::Wall)) continue;
+    ++walls;
+    bool reached = false;  // some fluid particle inside the support
+    for (const std::uint32_t* it = list.begin(i); it != list.end(i); ++it)
+      reached = reached || (P.phase[*it] == static_cast<std::uint8_t>(Phase::Fluid) &&
+                            std::hypot(P.x[i] - P.x[*it], P.y[i] - P.y[*it]) < k.support);
+    if (!reached) {
+      EXPECT_EQ(P.p[i], 0.0);  // the deepest layer, 4 dx = 3.01 h below the fluid
+      continue;
+    }
+    ++wetted;
+    const double exact = 1000.0 * g * (H - P.y[i]);
+    EXPECT_NEAR(P.p[i], exact, bound) << "wall particle at y = " << P.y[i];
+    EXPECT_NEAR(P.rho[i], kEos.density(P.p[i]), 1e-9);  // rho consistent with p (3.33)
+    EXPECT_NEAR(P.p_over_psi2[i], P.p[i] / (P.psi[i] * P.psi[i]), 1e-9 * std::abs(P.p[i]));
+  }
+  EXPECT_EQ(walls, n * wall_rows);
+  EXPECT_GE(wetted, n * (wall_rows - 1));  // the three layers within 3h of the fluid
+}
+
+TEST(WallPressure, ParticlesWithoutFluidTakeZeroAndTheBodyItsAcceleration) {
+  // A body particle under fluid at uniform pressure p0 without gravity: p_w = p0 - a . (sum rho_f
+  // r_wf W / sum W); a body accelerating into the fluid (a along r_fw) raises its pressure. A wall
+  // particle with no fluid in reach takes p = 0 and rho = rho0.
+  const double dx = 0.01;
+  const int n = 20;
+  Particles P = square_lattice(n, dx);
+  // Bottom rows solid, plus one wall particle far away.
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.y[i] < 4 * dx) P.phase[i] = static_cast<std::uint8_t>(Phase::Solid);
+  P.add(5.0, 5.0, 1010.0, Phase::Wall);
+  SchemeConfig c = quintic_config(dx);
+  c.params.gravity = 0.0;
+  const Scheme scheme(c, kEos);
+  P.allocate_scratch(scheme.fields());
+  CellGrid grid(Box{-dx, -dx, 6.0, 6.0}, scheme.list_radius());
+  grid.sort(P);
+  NeighbourList list;
+  list.build(P, grid, scheme.list_radius());
+  scheme.kernel_sums(P, list, false);
+  for (double& r : P.rho) r = 1000.0;
+  scheme.pressure(P);
+  const double p0 = 2000.0, a = 5.0;  // body accelerating upward (into the fluid above it)
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.phase[i] == static_cast<std::uint8_t>(Phase::Fluid)) P.p[i] = p0;
+  scheme.wall_pressure(P, list, 0.0, a);
+  const QuinticKernel k(c.h);
+  int checked = 0;
+  for (std::uint32_t w = 0; w < P.size(); ++w) {
+    if (P.phase[w] == static_cast<std::uint8_t>(Phase::Wall)) {
+      EXPECT_EQ(P.p[w], 0.0);
+      EXPECT_EQ(P.rho[w], 1000.0);
+      continue;
+    }
+    if (P.phase[w] != static_cast<std::uint8_t>(Phase::Solid)) continue;
+    double sw = 0.0, sy = 0.0;
+    for (const std::uint32_t* it = list.begin(w); it != list.end(w); ++it)
+      if (P.phase[*it] == static_cast<std::uint8_t>(Phase::Fluid)) {
+        const double W = k.W(std::hypot(P.x[w] - P.x[*it], P.y[w] - P.y[*it]));
+        sw += W;
+        sy += 1000.0 * (P.y[*it] - P.y[w]) * W;  // rho_f r_fw . e_y
+      }
+    if (sw == 0.0) continue;
+    // The fluid lies above (r_fw . e_y > 0): the extra term a * rho * mean height is positive.
+    EXPECT_NEAR(P.p[w], p0 + a * sy / sw, 1e-9 * p0);
+    EXPECT_GT(P.p[w], p0);
+    ++checked;
+  }
+  EXPECT_GT(checked, n);
+}
+
+TEST(Momentum, PlainPressureGradientConservesMomentumAndTheCorrectedOneDoesNot) {
+  // With grad W_ij antisymmetric the pressure pair forces m_i a_ij cancel pairwise, so
+  // sum_i m_i a_i = 0 (m_i = rho_i / psi_i, gravity and viscosity off) to round-off; with
+  // L_i grad W_ij they do not, on disordered particles with a non-uniform pressure.
+  const int n = 16;
+  const double dx = 0.01;
+  auto net_force = [&](bool correct_pressure) {
+    Particles P = square_lattice(n, dx, 0.25, 3);
+    SchemeConfig c = quintic_config(dx);
+    c.viscosity = false;
+    c.free_surface = false;
+    c.shifting = false;
+    c.extrapolated_wall_pressure = false;
+    c.correct_pressure_gradient = correct_pressure;
+    const Scheme scheme(c, kEos);
+    P.allocate_scratch(scheme.fields());
+    CellGrid grid(lattice_box(n, dx), scheme.list_radius());
+    grid.sort(P);
+    NeighbourList list;
+    list.build(P, grid, scheme.list_radius());
+    for (std::size_t i = 0; i < P.size(); ++i)
+      P.rho[i] = 1000.0 + 5.0 * std::sin(40.0 * P.x[i]) * std::cos(30.0 * P.y[i]);
+    scheme.evaluate(P, list, false);
+    double fx = 0.0, fy = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const double m = P.rho[i] / P.psi[i];
+      fx += m * P.ax[i];
+      fy += m * P.ay[i];
+      scale += m * std::hypot(P.ax[i], P.ay[i]);
+    }
+    return std::hypot(fx, fy) / scale;
+  };
+  EXPECT_LT(net_force(false), 1e-12);
+  EXPECT_GT(net_force(true), 1e-4);
+}

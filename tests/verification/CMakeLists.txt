@@ -41,3 +41,31 @@ add_test(NAME verification.free_fall_acceptance
   COMMAND verification_tests --run_test=free_fall_acceptance --log_level=message --report_level=short)
 set_tests_properties(verification.free_fall_acceptance PROPERTIES LABELS acceptance TIMEOUT 3600
   ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+
+# Zhao & Faltinsen wedge benchmark (test_zhao_faltinsen.cpp). verification.zhao_faltinsen above is
+# the coarse variant (three dx = 20 mm runs: about 1 minute on 2 free cores, longer on a shared
+# machine). The acceptance sweep (dx = 10, 8, 6 mm for 30, 20 and 35.6 deg: about 30-60 minutes on
+# 2 cores) is its own Boost suite, disabled unless named, registered here with the label
+# "acceptance" only, so that `ctest -LE acceptance` leaves it out.
+set_tests_properties(verification.zhao_faltinsen PROPERTIES TIMEOUT 900
+  ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+add_test(NAME verification.zhao_faltinsen_acceptance
+  COMMAND verification_tests --run_test=zhao_faltinsen_acceptance --log_level=message
+          --report_level=short)
+set_tests_properties(verification.zhao_faltinsen_acceptance PROPERTIES LABELS acceptance
+  TIMEOUT 10800 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+
+# Hydrostatic equilibrium (test_hydrostatic.cpp). verification.hydrostatic above is the default
+# variant: a 1.0 m x 0.5 m tank at dx = 20, 14.3, 10 mm for 2 s each (about 3 minutes on 2 free
+# cores, budget 4 minutes; measured 14 minutes on a machine shared with two other simulations, so
+# the timeout is generous). The acceptance sweep (the thesis tank 2.8 m x 1.0 m at dx = 20, 14.3,
+# 10 mm for 2 s: about 20 minutes on 2 free cores) is its own Boost suite, disabled unless named,
+# with the label "acceptance" only. Both run the solver on 2 OpenMP threads (run.threads of the
+# case files), so ctest -j counts 2 processors for them; waiting threads sleep.
+set_tests_properties(verification.hydrostatic PROPERTIES TIMEOUT 1800 PROCESSORS 2
+  ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+add_test(NAME verification.hydrostatic_acceptance
+  COMMAND verification_tests --run_test=hydrostatic_acceptance --log_level=message
+          --report_level=short)
+set_tests_properties(verification.hydrostatic_acceptance PROPERTIES LABELS acceptance
+  TIMEOUT 7200 PROCESSORS 2 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)

@@ -1,0 +1,302 @@
+// Constant-velocity wedge entry against Zhao & Faltinsen (1993)
+// (verification/suites/zhao_faltinsen_suite.cpp, verification/cases/zhao_faltinsen/).
+//
+// Boost test suite `zhao_faltinsen` (ctest verification.zhao_faltinsen, the default run): the
+// analysis steps on synthetic sensor data with known answers, then the coarse variant (dx = 20 mm,
+// every case) judged against the "coarse.*" metrics, and the same runs again with an empty
+// reference search path (the curve checks are skipped with "reference not available", the rest
+// still judged).
+// Boost test suite `zhao_faltinsen_acceptance` (ctest verification.zhao_faltinsen_acceptance,
+// label "acceptance", disabled unless named): the sweep dx = 10, 8, 6 mm judged against the
+// "acceptance.*" metrics; it writes zhao_faltinsen.results.toml for `slamsph report
+// zhao_faltinsen`.
+//
+// Environment: SLAMSPH_ZF_REUSE_RUNS=1 reuses completed run files with the same resolved options
+// (to re-judge or re-plot without running again); SLAMSPH_ZF_THREADS sets the OpenMP threads
+// (default 2); SLAMSPH_ZF_DEADRISES and SLAMSPH_ZF_RESOLUTIONS (comma-separated, degrees and
+// metres) narrow the acceptance sweep to part of it (its verdicts then cover only that part).
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "verification/case_metrics.hpp"
+#include "verification/reference_search_path.hpp"
+#include "verification/suites/zhao_faltinsen_suite.hpp"
+#include "verification/wedge_theory.hpp"
+#include "verification_test_support.hpp"
+
+namespace tt = boost::test_tools;
+namespace utf = boost::unit_test;
+using namespace slamsph::verification;
+using slamsph::verification::testing::cases_dir;
+using slamsph::verification::testing::results_dir;
+
+namespace {
+
+bool env_flag(const char* name) {
+  const char* v = std::getenv(name);
+  return v && *v && std::string(v) != "0";
+}
+
+int env_threads() {
+  const char* v = std::getenv("SLAMSPH_ZF_THREADS");
+  return (v && *v) ? std::max(1, std::atoi(v)) : 2;
+}
+
+std::vector<double> env_list(const char* name, std::vector<double> fallback) {
+  const char* v = std::getenv(name);
+  if (!v || !*v) return fallback;
+  std::vector<double> out;
+  std::string s(v);
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t end = std::min(s.find(',', start), s.size());
+    if (end > start) out.push_back(std::stod(s.substr(start, end - start)));
+    start = end + 1;
+  }
+  return out.empty() ? fallback : out;
+}
+
+ZhaoFaltinsenOptions options_for(const std::string& variant, std::vector<double> dx) {
+  ZhaoFaltinsenOptions o;
+  o.variant = variant;
+  o.resolutions = std::move(dx);
+  o.deadrises = {30.0, 20.0, 35.6};
+  if (variant == "acceptance") {
+    o.resolutions = env_list("SLAMSPH_ZF_RESOLUTIONS", o.resolutions);
+    o.deadrises = env_list("SLAMSPH_ZF_DEADRISES", o.deadrises);
+  }
+  o.cases_dir = cases_dir() / "zhao_faltinsen";
+  o.run_dir = results_dir() / "zhao_faltinsen_runs" / variant;
+  o.figure_dir = results_dir();
+  o.threads = env_threads();
+  o.reuse_runs = env_flag("SLAMSPH_ZF_REUSE_RUNS");
+  o.progress = &std::clog;
+  return o;
+}
+
+const SuiteResults& coarse_results() {
+  static const SuiteResults r = [] {
+    SuiteResults x = run_zhao_faltinsen_suite(options_for("coarse", {0.020}));
+    testing::write_results(x);
+    return x;
+  }();
+  return r;
+}
+
+bool starts_with(const std::string& s, const std::string& head) {
+  return s.compare(0, head.size(), head) == 0;
+}
+
+// A synthetic run: sensors on a 30 deg face whose pressure is exactly p(zeta) = cp(zeta) 0.5 rho
+// V^2 at every time (a perfect similarity flow), with full support below the spray root.
+WedgeSensorData synthetic_run(double (*cp)(double), double root_zeta) {
+  WedgeSensorData d;
+  d.beta = degrees(30.0);
+  d.V = 1.0;
+  d.rho0 = 1000.0;
+  for (int k = 0; k < 25; ++k) d.arc.push_back((k + 0.5) / 25.0 * 0.4145);
+  d.pressure.resize(25);
+  d.weight.resize(25);
+  for (int i = 0; i <= 200; ++i) {
+    const double t = 0.132 * i / 200.0;
+    d.time.push_back(t);
+    d.body_z.push_back(-d.V * t);
+    d.force_y.push_back(0.0);
+    for (std::size_t k = 0; k < d.arc.size(); ++k) {
+      const double zeta = t > 0 ? (-d.V * t + d.arc[k] * std::sin(d.beta)) / (d.V * t) : 1e9;
+      const bool wet = zeta <= root_zeta;
+      d.pressure[k].push_back(wet ? 500.0 * cp(zeta) : std::nan(""));
+      d.weight[k].push_back(wet ? 0.5 : 0.05);
+    }
+  }
+  return d;
+}
+
+double linear_cp(double zeta) { return 4.0 + 2.0 * zeta; }
+double constant_cp(double) { return 5.0; }
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(zhao_faltinsen)
+
+// ---- the analysis steps on data with known answers ---------------------------------------------
+
+BOOST_AUTO_TEST_CASE(pooled_profile_of_a_similarity_flow_is_that_flow) {
+  const WedgeSensorData d = synthetic_run(&linear_cp, 0.5);
+  const std::vector<CpSample> s = similarity_samples(d, 0.5 * 0.132, 0.132);
+  BOOST_TEST_REQUIRE(!s.empty());
+  for (const CpSample& x : s) BOOST_TEST(x.zeta <= 0.5 + 1e-12);
+  const CpProfile p = bin_by_zeta(s, -1.0, 2.0);
+  BOOST_TEST_REQUIRE(p.zeta.size() > 40u);
+  // A linear profile: the bin mean of Cp is Cp at the bin's mean zeta, exactly.
+  for (std::size_t i = 0; i < p.zeta.size(); ++i)
+    BOOST_TEST(p.cp[i] == linear_cp(p.zeta[i]), tt::tolerance(1e-12));
+  const ProfilePeak pk = profile_peak(p);
+  BOOST_TEST(pk.zeta <= 0.5);
+  BOOST_TEST(pk.zeta >= 0.5 - kZetaBinWidth);
+}
+
+BOOST_AUTO_TEST_CASE(peak_is_searched_below_the_jet) {
+  // A jet reading far above the profile beyond kPeakZetaMax does not become the peak.
+  CpProfile p;
+  p.zeta = {-0.5, 0.0, 0.4, 0.55, 0.7};
+  p.cp = {4.0, 5.0, 6.5, 3.0, 11.0};
+  p.count = {5, 5, 5, 5, 5};
+  const ProfilePeak pk = profile_peak(p, kPeakZetaMax);
+  BOOST_TEST(pk.cp == 6.5);
+  BOOST_TEST(pk.zeta == 0.4);
+  BOOST_TEST(profile_peak(p).cp == 11.0);
+  BOOST_CHECK_THROW(profile_peak(p, -0.9), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(readings_below_the_weight_threshold_are_left_out) {
+  WedgeSensorData d = synthetic_run(&constant_cp, 0.3);
+  // Every wetted reading of sensor 3 gets a weight just under the threshold.
+  for (double& w : d.weight[3])
+    if (w > 0.3) w = kMinSensorWeight * 0.99;
+  for (const CpSample& x : similarity_samples(d, 0.0, 1.0)) BOOST_TEST(x.sensor != 3);
+  const CpProfile p = profile_at(d, 0.1);
+  for (std::size_t i = 0; i < p.zeta.size(); ++i) BOOST_TEST(p.cp[i] == 5.0, tt::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(face_contact_weight_is_the_mean_weight_of_the_lower_face) {
+  WedgeSensorData d = synthetic_run(&constant_cp, 0.3);
+  BOOST_TEST(mean_face_weight(d, 0.066, 0.132, kContactZetaLo, kContactZetaHi) == 0.5,
+             tt::tolerance(1e-12));
+  // Readings below the support threshold count too: that is what the check is for.
+  for (auto& w : d.weight)
+    for (double& x : w) x = 0.1;
+  BOOST_TEST(mean_face_weight(d, 0.066, 0.132, kContactZetaLo, kContactZetaHi) == 0.1,
+             tt::tolerance(1e-12));
+  BOOST_TEST(std::isnan(mean_face_weight(d, 0.2, 0.3, kContactZetaLo, kContactZetaHi)));
+}
+
+BOOST_AUTO_TEST_CASE(force_coefficient_is_the_integral_over_tan_beta) {
+  const double beta = degrees(30.0);
+  // Constant Cp = 5 from the keel to zeta = 0.5: (1/tan b) 5 * 1.5, the first point held to -1.
+  const std::vector<double> z = {-0.9, -0.5, 0.0, 0.5, 0.9};
+  const std::vector<double> c = {5.0, 5.0, 5.0, 5.0, 5.0};
+  BOOST_TEST(force_coefficient(z, c, beta, 0.5) == 7.5 / std::tan(beta), tt::tolerance(1e-12));
+  BOOST_TEST(force_coefficient(z, c, beta) == 9.5 / std::tan(beta), tt::tolerance(1e-12));
+  BOOST_TEST(force_coefficient({}, {}, beta) == 0.0);
+  // The trapezoidal rule integrates a linear profile exactly: int_{-1}^{0.5} (4 + 2 z) dz = 5.25
+  // (from the first point at -1).
+  const std::vector<double> zl = {-1.0, -0.25, 0.5};
+  const std::vector<double> cl = {linear_cp(-1.0), linear_cp(-0.25), linear_cp(0.5)};
+  BOOST_TEST(force_coefficient(zl, cl, beta) == 5.25 / std::tan(beta), tt::tolerance(1e-12));
+  // Wagner's Cp, sampled densely, gives back Wagner's closed-form force (the singular end is an
+  // integrable 1/sqrt, so a fine rule comes within a fraction of a per cent).
+  std::vector<double> zw, cw;
+  const double zeta_c = zeta_from_xi(1.0);
+  for (int i = 0; i < 200000; ++i) {
+    const double zz = -1.0 + (zeta_c + 1.0) * i / 200000.0;
+    zw.push_back(zz);
+    cw.push_back(wagner_cp(beta, zz));
+  }
+  BOOST_TEST(force_coefficient(zw, cw, beta) == wagner_force_coefficient(beta),
+             tt::tolerance(0.01));
+}
+
+BOOST_AUTO_TEST_CASE(collapse_is_zero_for_one_curve_and_measures_a_spread) {
+  const WedgeSensorData d = synthetic_run(&linear_cp, 0.4);
+  std::vector<CpProfile> ps = {profile_at(d, 0.066), profile_at(d, 0.092), profile_at(d, 0.119)};
+  BOOST_TEST(collapse_spread(ps, 0.4) == 0.0, tt::tolerance(1e-12));
+  // Scale one profile by 1.1 and another by 0.9: the spread is the rms of (+-0.1, 0) over the mean.
+  for (double& c : ps[0].cp) c *= 1.1;
+  for (double& c : ps[2].cp) c *= 0.9;
+  BOOST_TEST(collapse_spread(ps, 0.4) == std::sqrt(0.02 / 3.0), tt::tolerance(1e-9));
+  BOOST_TEST(std::isnan(collapse_spread({ps[0]}, 0.4)));
+}
+
+// ---- the coarse variant (dx = 20 mm) ----------------------------------------------------------
+
+BOOST_AUTO_TEST_CASE(coarse_every_metric_of_the_variant_is_judged) {
+  const SuiteResults& r = coarse_results();
+  std::size_t expected = 0;
+  for (const std::string& name :
+       load_case_metrics(cases_dir() / "zhao_faltinsen" / "metrics.toml").order)
+    expected += starts_with(name, "coarse.");
+  std::size_t judged = 0;
+  for (const Verdict& v : r.verdicts) {
+    BOOST_TEST(v.case_name != "(not computed)", v.metric << ": " << v.detail);
+    judged += starts_with(v.metric, "coarse.");
+  }
+  // Every coarse metric is judged unless a reference curve is missing (then it is skipped).
+  bool curve_missing = false;
+  for (const std::string& n : r.notes)
+    curve_missing = curve_missing || n.find("reference not available") != std::string::npos;
+  if (!curve_missing) BOOST_TEST(judged == expected);
+  BOOST_TEST(judged > 0u);
+}
+
+BOOST_AUTO_TEST_CASE(coarse_verdicts_pass) {
+  const std::size_t n =
+      testing::check_verdicts(coarse_results().verdicts, [](const Verdict&) { return true; });
+  BOOST_TEST(n > 0u);
+}
+
+BOOST_AUTO_TEST_CASE(coarse_report_has_its_figures_and_tables) {
+  const SuiteResults& r = coarse_results();
+  std::vector<std::string> names;
+  for (const Figure& f : r.figures) names.push_back(f.name);
+  for (const char* want : {"cp_deadrise_30", "collapse_deadrise_30", "force_deadrise_30",
+                           "pressure_field_deadrise_30", "cp_deadrise_20", "cp_deadrise_35_6"})
+    BOOST_TEST((std::find(names.begin(), names.end(), want) != names.end()), want);
+  BOOST_TEST(r.tables.size() >= 2u);
+}
+
+// Without the digitised curves: the note names the file and where it looked, the curve checks are
+// skipped (not failed), every other check still runs. Reuses the coarse runs.
+BOOST_AUTO_TEST_CASE(missing_reference_skips_only_the_curve_checks) {
+  (void)coarse_results();
+  ZhaoFaltinsenOptions o = options_for("coarse", {0.020});
+  o.reuse_runs = true;
+  o.figure_dir.clear();
+  o.progress = nullptr;
+  ReferenceSearchPath only_project;
+  only_project.set_project_dir(ReferenceSearchPath::default_project_reference_dir());
+  o.references = only_project;
+  o.suite_name = "zhao_faltinsen_coarse_no_curves";
+  const SuiteResults r = run_zhao_faltinsen_suite(o);
+  bool noted = false;
+  for (const std::string& n : r.notes)
+    noted =
+        noted || (n.find("reference not available: zhao_faltinsen_1993_similarity_cp_30deg.csv") !=
+                      std::string::npos &&
+                  n.find("looked in") != std::string::npos);
+  BOOST_TEST(noted);
+  for (const Verdict& v : r.verdicts) {
+    BOOST_TEST(v.case_name != "(not computed)", v.metric << ": " << v.detail);
+    BOOST_TEST(v.metric.find("cp_l2_rel") == std::string::npos, v.metric);
+    BOOST_TEST(v.metric.find("force_rel_error") == std::string::npos, v.metric);
+  }
+  // The peak checks need only the table, which the project carries.
+  BOOST_TEST(testing::find_verdict(r.verdicts, "coarse.deadrise_30.dx_20mm.cp_max") != nullptr);
+  BOOST_TEST(testing::find_verdict(r.verdicts, "coarse.deadrise_30.dx_20mm.face_contact_weight") !=
+             nullptr);
+  BOOST_TEST(testing::find_verdict(r.verdicts,
+                                   "coarse.deadrise_20.dx_20mm.contact_spike_over_cap") != nullptr);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// ---- the acceptance sweep (dx = 10, 8, 6 mm): label "acceptance", run only when named ---------
+
+BOOST_AUTO_TEST_SUITE(zhao_faltinsen_acceptance, *utf::disabled())
+
+BOOST_AUTO_TEST_CASE(sweep) {
+  const SuiteResults r = run_zhao_faltinsen_suite(options_for("acceptance", {0.010, 0.008, 0.006}));
+  testing::write_results(r);
+  for (const Verdict& v : r.verdicts)
+    BOOST_TEST(v.case_name != "(not computed)", v.metric << ": " << v.detail);
+  testing::check_verdicts(r.verdicts, [](const Verdict&) { return true; });
+}
+
+BOOST_AUTO_TEST_SUITE_END()
