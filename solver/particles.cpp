@@ -60,6 +60,7 @@ void Particles::allocate_scratch(const FieldSet& f) {
   size_if(du_y, f.free_surface || f.shifting, n);
   size_if(shift_x, f.shifting, n);
   size_if(shift_y, f.shifting, n);
+  size_if(nu, f.viscous_penalty, n);
 }
 
 void Particles::permute(const std::vector<std::uint32_t>& order, bool mid_step) {

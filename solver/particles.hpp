@@ -16,6 +16,7 @@ struct FieldSet {
   bool density_filter = false;       // Shepard sum of (3.39)
   bool free_surface = false;         // detection flag and (3.40) velocity correction
   bool shifting = false;             // (3.41-3.43) shift vectors
+  bool viscous_penalty = false;      // (4.1-4.3) per-particle viscosity
 };
 
 struct Particles {
@@ -43,6 +44,7 @@ struct Particles {
   std::vector<std::uint8_t> free_surface;  // 1 on free-surface particles
   std::vector<double> du_x, du_y;          // (3.40) delta u, the neighbour-averaged difference
   std::vector<double> shift_x, shift_y;    // (3.41) per unit time step: delta r / dt
+  std::vector<double> nu;                  // (4.3) kinematic viscosity of each particle
 
   FieldSet fields;
 

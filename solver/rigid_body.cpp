@@ -71,4 +71,39 @@ Point2 keel_position(const BodyState& s, const Point2& c) {
   return {s.x - (cs * c.x - sn * c.y), s.y - (sn * c.x + cs * c.y)};
 }
 
+RigidVelocity rigidity_constraint(const Particles& P) {
+  constexpr auto solid = static_cast<std::uint8_t>(Phase::Solid);
+  double M = 0.0, cx = 0.0, cy = 0.0;
+  for (std::size_t j = 0; j < P.size(); ++j)
+    if (P.phase[j] == solid) {
+      M += P.volume[j];
+      cx += P.volume[j] * P.x[j];
+      cy += P.volume[j] * P.y[j];
+    }
+  RigidVelocity v;
+  if (M == 0.0) return v;
+  v.centre = {cx / M, cy / M};
+  double I = 0.0, L = 0.0, ux = 0.0, uy = 0.0;
+  for (std::size_t j = 0; j < P.size(); ++j)
+    if (P.phase[j] == solid) {
+      const double rx = P.x[j] - v.centre.x, ry = P.y[j] - v.centre.y, V = P.volume[j];
+      ux += V * P.vx[j];
+      uy += V * P.vy[j];
+      L += V * (rx * P.vy[j] - ry * P.vx[j]);
+      I += V * (rx * rx + ry * ry);
+    }
+  v.vx = ux / M;
+  v.vy = uy / M;
+  v.omega = I > 0.0 ? L / I : 0.0;
+  return v;
+}
+
+void apply_rigid_velocity(Particles& P, const RigidVelocity& v) {
+  for (std::size_t j = 0; j < P.size(); ++j)
+    if (P.phase[j] == static_cast<std::uint8_t>(Phase::Solid)) {
+      P.vx[j] = v.vx - v.omega * (P.y[j] - v.centre.y);
+      P.vy[j] = v.vy + v.omega * (P.x[j] - v.centre.x);
+    }
+}
+
 }  // namespace slamsph

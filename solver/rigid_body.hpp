@@ -47,6 +47,23 @@ struct MassProperties {
 MassProperties mass_properties(const std::vector<Point2>& body_points, double dx, double density,
                                double mass_override);
 
+// The rigidity constraint of the thesis, (5.1)-(5.5): the rigid motion closest to the solid
+// particles' own velocities u_j, with the volumes V_j = 1 / psi_j as weights:
+//   centre r_s = sum V_j r_j / M_s,  M_s = sum V_j (5.4),  I_s = sum V_j |r_js|^2 (5.5),
+//   u_t = sum V_j u_j / M_s (5.2),  omega = sum V_j (r_js x u_j) / I_s (5.1),
+// and (5.3) sets u_i = u_t + omega x r_is. (The thesis writes u_j x r_js in (5.1); with (5.3) as
+// written that gives -omega, so the order here is the one that returns omega for a rigid field.)
+// With uniform volumes and each particle moved by its own share F_j / (rho V_j) of the fluid's
+// load, u_t and omega change by F / M and T / I: the free body's integration in Simulation is this
+// constraint applied to the load in one sum (tests/unit/test_wedge.cpp).
+struct RigidVelocity {
+  Point2 centre;
+  double vx = 0.0, vy = 0.0, omega = 0.0;
+};
+RigidVelocity rigidity_constraint(const Particles& P);
+// (5.3) on the solid particles.
+void apply_rigid_velocity(Particles& P, const RigidVelocity& v);
+
 // Moves the body particles to the state `s` (positions and velocities); `c` is the body-frame
 // centroid.
 void place_body(Particles& P, const BodyState& s, const Point2& c);

@@ -526,6 +526,8 @@ void read_scheme(Section& root, Scene& s, Loader& L) {
   t.boolean("shifting", o.shifting);
   t.number("shifting_coefficient", o.shifting_coefficient, "a number >= 0", non_negative);
   t.boolean("viscosity", o.viscosity);
+  t.boolean("viscous_penalty", o.viscous_penalty);
+  t.number("solid_viscosity", o.solid_viscosity, "a positive kinematic viscosity in m^2/s", positive);
   std::string wall;
   if (t.string("wall_pressure", wall)) {
     if (wall == "continuity")
@@ -603,6 +605,14 @@ void read_probes(Section& root, Scene& s, Loader& L) {
 // Checks that relate several keys; run only once every key read was valid.
 void check_tank(Scene& s, Loader& L) {
   const TankGeometry& t = s.tank;
+  if (s.scheme.viscous_penalty && s.kind != SceneKind::Wedge)
+    L.fail("scheme.viscous_penalty", "expected false in a scene without a solid body (kind = \"" +
+                                         std::string(kind_name(s.kind)) +
+                                         "\"): the viscous penalty acts between fluid and solid");
+  if (s.scheme.viscous_penalty && s.scheme.solid_viscosity <= s.fluid.viscosity)
+    L.fail("scheme.solid_viscosity", "expected a solid viscosity above the fluid's (" +
+                                         show(s.fluid.viscosity) + " m^2/s), got " +
+                                         show(s.scheme.solid_viscosity));
   if (t.water_depth > t.height) {
     L.fail("geometry.water_depth", "expected a still-water depth no larger than the tank height (" +
                                        show(t.height) + " m), got " + show(t.water_depth));
@@ -880,6 +890,8 @@ std::string Scene::resolved_options() const {
   flag("shifting", scheme.shifting);
   num("shifting_coefficient", scheme.shifting_coefficient);
   flag("viscosity", scheme.viscosity);
+  flag("viscous_penalty", scheme.viscous_penalty);
+  num("solid_viscosity", scheme.solid_viscosity);
   str("wall_pressure", to_string(scheme.wall_pressure));
   num("cfl", scheme.cfl);
 

@@ -120,6 +120,12 @@ struct SchemeOptions {
   // and +8.7 % in sum rho V; C = 0.1 0.029 J/m and +0.29 %; C = 0.01 0.026 J/m and +0.07 %.
   double shifting_coefficient = 0.01;
   bool viscosity = true;                 // viscous term of (3.35) with (3.36)
+  // Viscous penalty (4.1-4.3), in scenes with a solid only: the fluid's viscosity rises towards
+  // the body by the weighted harmonic mean with solid_viscosity. The thesis gives no value for
+  // the solid ("assigning its viscosity to higher values"); with the harmonic mean any nu_s >>
+  // nu_f gives nearly the same nu_i outside the body, so 1 m^2/s (10^6 times water's) stands in.
+  bool viscous_penalty = false;
+  double solid_viscosity = 1.0;  // [m^2/s]
   // How wall and body particles get their pressure. The thesis evolves their density by (3.34)
   // like the fluid's (Continuity). Left unfiltered, the walls' own acoustic mode grows (its rms
   // pressure 0.65 % -> 3.1 % of rho g H over 2 s in a still tank) and the wedge's particles

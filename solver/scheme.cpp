@@ -12,6 +12,7 @@
 #include "solver/terms/momentum.hpp"
 #include "solver/terms/number_density.hpp"
 #include "solver/terms/particle_shifting.hpp"
+#include "solver/terms/viscous_penalty.hpp"
 
 namespace slamsph {
 
@@ -61,20 +62,21 @@ void correction_variant(const Scheme& scheme, Particles& P, const NeighbourList&
                                                     scheme.config().params);
 }
 
-template <class K, bool Corrected, bool Viscous, bool CorrectedPressure>
+template <class K, bool Corrected, bool Viscous, bool CorrectedPressure, bool Penalty>
 void forces_variant(const Scheme& scheme, Particles& P, const NeighbourList& list) {
   // Walls are fixed: only their density evolves (3.34); their velocity stays zero (no slip).
   GradientPass<Corrected, K, SchemeParams,
-               std::tuple<Continuity, Momentum<Viscous, CorrectedPressure>>,
+               std::tuple<Continuity, Momentum<Viscous, CorrectedPressure, Penalty>>,
                std::tuple<Continuity>>::run(K(scheme.config().h), list, P, scheme.config().params);
 }
 
 // The compiled force variants of one kernel: correction (none, continuity only, continuity and
-// pressure) x viscosity (none, uniform).
+// pressure) x viscosity (none, uniform, viscous penalty).
 template <class K, bool Corrected, bool CorrectedPressure>
 Scheme::PassFn pick_viscosity(const SchemeConfig& c) {
-  if (c.viscosity) return &forces_variant<K, Corrected, true, CorrectedPressure>;
-  return &forces_variant<K, Corrected, false, CorrectedPressure>;
+  if (c.viscous_penalty) return &forces_variant<K, Corrected, true, CorrectedPressure, true>;
+  if (c.viscosity) return &forces_variant<K, Corrected, true, CorrectedPressure, false>;
+  return &forces_variant<K, Corrected, false, CorrectedPressure, false>;
 }
 
 template <class K>
@@ -109,6 +111,7 @@ FieldSet Scheme::fields() const {
   f.density_filter = config_.density_filter;
   f.free_surface = config_.free_surface;
   f.shifting = config_.shifting;
+  f.viscous_penalty = config_.viscous_penalty;
   return f;
 }
 
@@ -167,7 +170,11 @@ EvaluationSummary Scheme::evaluate(Particles& P, const NeighbourList& list, bool
     summary.free_surface_particles = detect_free_surface(P, config_.free_surface_threshold);
   pressure(P);
   wall_pressure(P, list, body_ax, body_ay);
-
+  if (config_.viscous_penalty)
+    with_kernel(config_.kernel, config_.h, [&](auto kernel) {
+      viscous_penalty_viscosity(kernel, list, P, config_.fluid_viscosity, config_.solid_viscosity);
+      return 0;
+    });
   gradient_correction(P, list);
   forces(P, list);
   return summary;
@@ -177,7 +184,9 @@ Scheme::SolidLoad Scheme::solid_force(const Particles& P, const NeighbourList& l
                                       double ref_y) const {
   constexpr auto fluid = static_cast<std::uint8_t>(Phase::Fluid);
   constexpr auto solid = static_cast<std::uint8_t>(Phase::Solid);
-  const bool corrected = config_.gradient_correction, viscous = config_.viscosity;
+  const bool corrected = config_.gradient_correction;
+  const bool viscous = config_.viscosity || config_.viscous_penalty;
+  const bool penalty = config_.viscous_penalty;
   const bool corrected_pressure = corrected && config_.correct_pressure_gradient;
   const double kv = config_.params.viscous_factor;
   double sx = 0.0, sy = 0.0, tz = 0.0;
@@ -206,7 +215,7 @@ Scheme::SolidLoad Scheme::solid_force(const Particles& P, const NeighbourList& l
         double ax = -pij * pgx, ay = -pij * pgy;  // m_i times the pressure acceleration
         if (viscous) {
           const double Pi = ((P.vx[i] - P.vx[j]) * rx + (P.vy[i] - P.vy[j]) * ry) / r2 *
-                            P.volume[j] * kv * P.rho[i] / P.psi[i];
+                            P.volume[j] * (penalty ? kViscousK * P.nu[i] : kv) * P.rho[i] / P.psi[i];
           ax += Pi * gx;
           ay += Pi * gy;
         }

@@ -23,6 +23,9 @@ struct SchemeConfig {
   double free_surface_threshold = 0.65;
   bool shifting = true;
   bool viscosity = true;
+  // Viscous penalty (4.1-4.3): per-particle viscosity from the solid colour (implies viscosity).
+  bool viscous_penalty = false;
+  double fluid_viscosity = 0.0, solid_viscosity = 0.0;  // nu_f, nu_s [m^2/s]
   bool extrapolated_wall_pressure = true;  // walls and body: Adami (2012); else (3.34) as the fluid
   SchemeParams params;
 };

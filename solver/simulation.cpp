@@ -24,6 +24,9 @@ SchemeConfig scheme_config(const Scene& s) {
   c.free_surface_threshold = s.scheme.free_surface_threshold;
   c.shifting = s.scheme.shifting;
   c.viscosity = s.scheme.viscosity && s.fluid.viscosity > 0.0;
+  c.viscous_penalty = s.scheme.viscous_penalty;
+  c.fluid_viscosity = s.fluid.viscosity;
+  c.solid_viscosity = s.scheme.solid_viscosity;
   c.extrapolated_wall_pressure = s.scheme.wall_pressure == WallPressure::Extrapolated;
   c.params.viscous_factor = 8.0 * s.fluid.viscosity;  // K = 2 (n + 2), n = 2
   c.params.gravity = s.gravity;
@@ -191,8 +194,13 @@ double Simulation::stable_dt() const {
     if (P_.phase[i] == kFluid) umax = std::max(umax, std::hypot(P_.vx[i], P_.vy[i]));
   // (3.45): dt = CFL h / (c0 + max |u|).
   double dt = scene_.scheme.cfl * h_ / (eos_.c0 + umax);
-  if (scene_.scheme.viscosity && scene_.fluid.viscosity > 0.0)
-    dt = std::min(dt, 0.125 * h_ * h_ / scene_.fluid.viscosity);
+  double nu = scene_.scheme.viscosity ? scene_.fluid.viscosity : 0.0;
+  if (!P_.nu.empty()) {  // viscous penalty: the largest viscosity a fluid particle has
+#pragma omp parallel for reduction(max : nu) schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+      if (P_.phase[i] == kFluid) nu = std::max(nu, P_.nu[i]);
+  }
+  if (nu > 0.0) dt = std::min(dt, 0.125 * h_ * h_ / nu);
   // Body force: 0.25 sqrt(h / |g|) (Monaghan's force criterion with the body force only).
   const double g = std::abs(scene_.gravity);
   if (g > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h_ / g));

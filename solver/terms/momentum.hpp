@@ -16,13 +16,16 @@ namespace slamsph {
 // (3.37 applied to 3.35); otherwise the plain, antisymmetric one, with which the pair forces are
 // equal and opposite and the scheme conserves momentum (and does not feed energy into still
 // water; see solver/scene.hpp).
-template <bool Viscous, bool CorrectedPressure = true>
+// Penalty: K nu_i with nu_i of the viscous penalty (4.3, solver/terms/viscous_penalty.hpp) in place
+// of the uniform K nu.
+template <bool Viscous, bool CorrectedPressure = true, bool Penalty = false>
 struct Momentum {
+  static_assert(Viscous || !Penalty, "the viscous penalty is a viscous term");
   double ux, uy, pi_term, px = 0.0, py = 0.0, vx = 0.0, vy = 0.0;
   double viscous_factor, gravity;
   Momentum(const Particles& P, std::uint32_t i, const SchemeParams& s)
       : ux(P.vx[i]), uy(P.vy[i]), pi_term(P.p_over_psi2[i]),
-        viscous_factor(s.viscous_factor), gravity(s.gravity) {}
+        viscous_factor(Penalty ? kViscousK * P.nu[i] : s.viscous_factor), gravity(s.gravity) {}
   void pair(const Particles& P, const GradientPair& q) {
     const double pij = pi_term + P.p_over_psi2[q.j];
     if constexpr (CorrectedPressure) {

@@ -444,5 +444,17 @@ TEST(Scene, WedgeTablesAndTheirChecks) {
   EXPECT_EQ(again.resolved_options(), s.resolved_options());
 }
 
+TEST(Scene, ViscousPenaltyNeedsASolidAndAViscousSolid) {
+  expect_error(kMinimal, {"scheme.viscous_penalty=true"},
+               {"--set", "scheme.viscous_penalty", "without a solid body (kind = \"tank\")"});
+  expect_error(kMinimal, {"scheme.solid_viscosity=0"},
+               {"--set", "scheme.solid_viscosity", "a positive kinematic viscosity"});
+  // Off by default; the resolved options name both keys, so a run file records them.
+  const Scene s = parse(kMinimal);
+  EXPECT_FALSE(s.scheme.viscous_penalty);
+  EXPECT_NE(s.resolved_options().find("viscous_penalty = false"), std::string::npos);
+  EXPECT_NE(s.resolved_options().find("solid_viscosity = "), std::string::npos);
+}
+
 }  // namespace
 }  // namespace slamsph

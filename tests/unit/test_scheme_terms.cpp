@@ -10,6 +10,7 @@
 #include "solver/kernel.hpp"
 #include "solver/neighbour_list.hpp"
 #include "solver/scheme.hpp"
+#include "solver/terms/viscous_penalty.hpp"
 
 using namespace slamsph;
 using slamsph::testing::interior;
@@ -380,4 +381,61 @@ TEST(Momentum, PlainPressureGradientConservesMomentumAndTheCorrectedOneDoesNot) 
   };
   EXPECT_LT(net_force(false), 1e-12);
   EXPECT_GT(net_force(true), 1e-4);
+}
+
+TEST(ViscousPenalty, WeightedHarmonicMeanOfThePhaseViscosities) {
+  // (4.3) with c^f = 1 - c^s: the fluid's viscosity without solid, the solid's inside it, and
+  // nu_f / (1 - c) in between as nu_s grows without bound.
+  const double nf = 1e-6, ns = 1.0;
+  EXPECT_DOUBLE_EQ(penalty_viscosity(0.0, nf, ns), nf);
+  EXPECT_DOUBLE_EQ(penalty_viscosity(1.0, nf, ns), ns);
+  EXPECT_NEAR(penalty_viscosity(0.5, nf, ns), 1.0 / (0.5 / ns + 0.5 / nf), 1e-20);
+  EXPECT_NEAR(penalty_viscosity(0.5, nf, 1e12), 2.0 * nf, 1e-15 * nf);
+}
+
+TEST(ViscousPenalty, ViscosityRisesTowardsTheSolidAndIsTheFluidsBeyondTheSupport) {
+  // Solid rows at the bottom of a lattice: rows farther than 3h from the solid keep nu_f exactly;
+  // nearer, nu_i follows (4.1) and (4.3) with the solid colour summed here over every particle
+  // (not the neighbour list), and it falls with the distance from the solid.
+  const int n = 20;
+  const double dx = 0.01, nf = 1e-6, ns = 1.0;
+  Particles P = square_lattice(n, dx);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.y[i] < 4 * dx) P.phase[i] = static_cast<std::uint8_t>(Phase::Solid);
+  SchemeConfig c = quintic_config(dx);
+  c.viscous_penalty = true;
+  c.fluid_viscosity = nf;
+  c.solid_viscosity = ns;
+  c.params.viscous_factor = 8.0 * nf;
+  const Scheme scheme(c, kEos);
+  EXPECT_TRUE(scheme.fields().viscous_penalty);
+  P.allocate_scratch(scheme.fields());
+  ASSERT_EQ(P.nu.size(), P.size());
+  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
+  grid.sort(P);
+  NeighbourList list;
+  list.build(P, grid, scheme.list_radius());
+  scheme.evaluate(P, list, false);
+  const QuinticKernel k(c.h);
+  std::vector<double> row_nu(n, 0.0);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.phase[i] != static_cast<std::uint8_t>(Phase::Fluid)) continue;
+    double ws = 0.0, w = 0.0;
+    for (std::size_t j = 0; j < P.size(); ++j) {
+      const double W = k.W(std::hypot(P.x[i] - P.x[j], P.y[i] - P.y[j]));
+      w += W;
+      if (P.phase[j] == static_cast<std::uint8_t>(Phase::Solid)) ws += W;
+    }
+    EXPECT_NEAR(P.nu[i], penalty_viscosity(ws / w, nf, ns), 1e-12 * P.nu[i]);
+    const double gap = P.y[i] - 3.5 * dx;  // from the top row of the solid
+    if (gap >= k.support) EXPECT_EQ(P.nu[i], nf);
+    if (std::abs(P.x[i] - 0.5 * n * dx) < dx) row_nu[static_cast<int>(P.y[i] / dx)] = P.nu[i];
+  }
+  // The first fluid row, dx/2 above the solid's edge, has solid over less than half its support
+  // (about 0.3 of it): nu between nu_f and 2 nu_f.
+  EXPECT_GT(row_nu[4], 1.2 * nf);
+  EXPECT_LT(row_nu[4], 2.0 * nf);
+  // Rows 5 and 6 still reach the solid's top row (3h = 3.99 dx), row 7 no longer does.
+  for (int r = 5; r <= 7; ++r) EXPECT_LT(row_nu[r], row_nu[r - 1]) << "row " << r;
+  EXPECT_EQ(row_nu[7], nf);
 }
