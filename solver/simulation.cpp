@@ -184,6 +184,20 @@ std::vector<ProbeReading> Simulation::sensor_readings() const {
 void Simulation::update_neighbours(bool mid_step) {
   grid_.sort(P_, mid_step);
   list_.build(P_, grid_, scheme_.list_radius());
+  x_built_ = P_.x;
+  y_built_ = P_.y;
+  ++list_builds_;
+}
+
+double Simulation::displacement_since_build() const {
+  double d2 = 0.0;
+  const auto n = static_cast<std::int64_t>(P_.size());
+#pragma omp parallel for reduction(max : d2) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double dx = P_.x[i] - x_built_[i], dy = P_.y[i] - y_built_[i];
+    d2 = std::max(d2, dx * dx + dy * dy);
+  }
+  return std::sqrt(d2);
 }
 
 double Simulation::stable_dt() const {
@@ -212,23 +226,35 @@ Health Simulation::step() {
   // re-sort on later ones (the corrector leaves the particles at t^{n+1} without rates).
   const bool filter_now = scene_.scheme.density_filter_interval > 0 &&
                           (steps_ + 1) % scene_.scheme.density_filter_interval == 0;
+  // The lists reach a skin beyond the support: while no particle has moved half of it since they
+  // were built, no pair can have come within the support unseen, and they are kept (Verlet).
+  const double half_skin = 0.5 * Scheme::kSkinOverH * h_;
   if (steps_ > 0) {
-    update_neighbours();
+    // Rebuilt one step early (the last step's growth ahead), so that the half step seldom needs it.
+    const double d = displacement_since_build();
+    const double growth = d - displacement_at_step_start_;
+    if (d + growth > half_skin) {
+      update_neighbours();
+      displacement_at_step_start_ = 0.0;
+    } else {
+      displacement_at_step_start_ = d;
+    }
     evaluate(filter_now);
     if (body_ && body_->free) update_body_force();  // the loads at t^n
   }
   const BodyState body_n = body_ ? body_->state : BodyState{};
   const double dt = stable_dt();
   store_step_start(P_);
-  // Two particles that each moved less than half the skin cannot have come within the support
-  // unseen; otherwise the half-step evaluation gets lists of its own.
-  const double moved = predictor_half_step(P_, dt, corrections_);
+  // Two particles that each moved less than half the skin since the build cannot have come within
+  // the support unseen; otherwise the half-step evaluation gets lists of its own.
+  predictor_half_step(P_, dt, corrections_);
   if (body_) {
     body_->state = body_->free ? free_body_step(body_n, dt, 0.5) : prescribed_state(time_ + 0.5 * dt);
     place_body(P_, body_->state, body_->mass.centroid);
   }
-  if (2.0 * moved > Scheme::kSkinOverH * h_) {
+  if (displacement_since_build() > half_skin) {
     update_neighbours(true);
+    displacement_at_step_start_ = 0.0;
     ++mid_step_rebuilds_;
   }
   evaluate(filter_now);

@@ -100,6 +100,10 @@ class Simulation {
   void update_neighbours(bool mid_step = false);
   // Steps in which particles outran the list's skin and the lists were rebuilt at the half step.
   std::int64_t mid_step_rebuilds() const { return mid_step_rebuilds_; }
+  // Neighbour-list builds so far (the lists are kept while no particle has moved half the skin).
+  std::int64_t list_builds() const { return list_builds_; }
+  // The largest distance a particle has moved since the lists were built.
+  double displacement_since_build() const;
   // Pair count of the current neighbour lists (ordered pairs i != j within the support).
   std::uint64_t count_pairs() const;
 
@@ -115,7 +119,9 @@ class Simulation {
   Box domain_;
   CorrectionWeights corrections_;
   double time_, last_dt_ = 0.0, initial_dt_ = 0.0;
-  std::int64_t steps_ = 0, mid_step_rebuilds_ = 0;
+  std::int64_t steps_ = 0, mid_step_rebuilds_ = 0, list_builds_ = 0;
+  std::vector<double> x_built_, y_built_;  // positions at the last list build
+  double displacement_at_step_start_ = 0.0;  // displacement_since_build() when the step began
   double surface_;
   std::optional<Body> body_;
   void update_body_force();

@@ -221,3 +221,38 @@ TEST(RigidityConstraint, ProjectingPerParticleLoadsEqualsIntegratingTheNetLoad) 
   EXPECT_NEAR(again.vx, v.vx, 1e-15);
   EXPECT_NEAR(again.omega, v.omega, 1e-12 * std::abs(v.omega));
 }
+
+TEST(NeighbourListReuse, EveryPairWithinTheSupportIsListedWhileTheListsAreKept) {
+  // The lists are kept over several steps while no particle has moved half the skin (0.05 h):
+  // a wedge entering at 1 m/s moves about 0.005 h per step, so the lists last several steps.
+  // After every step each pair closer than the support (brute force) must be in the list.
+  Scene s = wedge_scene();
+  s.dx = 0.04;
+  Simulation sim(s);
+  const double support = sim.scheme().support();
+  const std::int64_t builds0 = sim.list_builds();
+  int checked = 0;
+  for (int step = 0; step < 60; ++step) {
+    ASSERT_TRUE(sim.step().ok());
+    // The next evaluation uses these lists as they are unless a particle has moved half the skin
+    // (then the next step rebuilds them first): check them wherever they will be used.
+    if (sim.displacement_since_build() > 0.5 * Scheme::kSkinOverH * sim.smoothing_length()) continue;
+    ++checked;
+    const Particles& P = sim.particles();
+    const NeighbourList& list = sim.neighbours();
+    std::size_t missing = 0;
+    for (std::uint32_t i = 0; i < P.size(); ++i) {
+      std::vector<std::uint32_t> listed(list.begin(i), list.end(i));
+      std::sort(listed.begin(), listed.end());
+      for (std::uint32_t j = 0; j < P.size(); ++j) {
+        if (j == i || std::hypot(P.x[i] - P.x[j], P.y[i] - P.y[j]) >= support) continue;
+        missing += std::binary_search(listed.begin(), listed.end(), j) ? 0 : 1;
+      }
+    }
+    EXPECT_EQ(missing, 0u) << "after step " << step + 1;
+  }
+  EXPECT_GT(checked, 30);
+  // Fewer builds than steps: the lists were kept in between.
+  EXPECT_LT(sim.list_builds() - builds0, 30);
+  EXPECT_GT(sim.list_builds() - builds0, 1);
+}
