@@ -256,3 +256,51 @@ TEST(NeighbourListReuse, EveryPairWithinTheSupportIsListedWhileTheListsAreKept) 
   EXPECT_LT(sim.list_builds() - builds0, 30);
   EXPECT_GT(sim.list_builds() - builds0, 1);
 }
+
+// Any wedge entry in range runs from the case file and --set alone: deadrise, wedge size, speed,
+// tank, depth, dx, gravity and c0 changed together, a few dozen steps each, and the keel follows
+// its prescribed path z = -V t exactly (t from contact), with the fluid still healthy.
+struct WedgeCombination {
+  const char* name;
+  std::vector<std::string> overrides;
+};
+
+class WedgeFromCaseFile : public ::testing::TestWithParam<WedgeCombination> {};
+
+TEST_P(WedgeFromCaseFile, RunsAndFollowsItsPrescribedPath) {
+  std::vector<std::string> ov = {"run.end_time=1.0", "output.snapshot_interval=0"};
+  for (const std::string& o : GetParam().overrides) ov.push_back(o);
+  const Scene s = load_scene(std::string(SLAMSPH_SOURCE_DIR) + "/cases/wedge_30deg_constant_velocity.toml", ov);
+  Simulation sim(s);
+  ASSERT_NE(sim.body(), nullptr);
+  EXPECT_NEAR(sim.body()->outline.deadrise, s.wedge.deadrise_deg * kPi / 180.0, 1e-15);
+  // The knuckle where the face meets the side, or where the top cuts a steep face.
+  const double b = s.wedge.deadrise_deg * kPi / 180.0;
+  EXPECT_NEAR(sim.body()->outline.right_knuckle.x,
+              std::min(0.5 * s.wedge.breadth, s.wedge.height / std::tan(b)), 1e-12);
+  EXPECT_NEAR(sim.time(), -s.contact_delay(), 1e-15);
+  for (int k = 0; k < 40; ++k) ASSERT_TRUE(sim.step().ok()) << "step " << k;
+  // z = -V t with t from contact (positive before it, for a wedge dropped from above).
+  EXPECT_NEAR(sim.body()->keel().y - sim.surface(), -s.motion.velocity * sim.time(), 1e-12);
+  EXPECT_TRUE(sim.diagnostics().finite);
+  EXPECT_LT(sim.diagnostics().max_density_deviation, 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Combinations, WedgeFromCaseFile,
+    ::testing::Values(
+        WedgeCombination{"steep_fast_gravity",
+                         {"wedge.deadrise_deg=60", "wedge.breadth=0.4", "wedge.height=0.3",
+                          "motion.velocity=3.0", "geometry.tank_width=1.5",
+                          "geometry.tank_height=1.0", "geometry.water_depth=0.6",
+                          "geometry.dx=0.025", "physics.gravity=-9.81", "physics.c0=40"}},
+        WedgeCombination{"flat_slow_shallow",
+                         {"wedge.deadrise_deg=10", "wedge.breadth=0.6", "wedge.height=0.08",
+                          "motion.velocity=0.5", "geometry.tank_width=1.2",
+                          "geometry.tank_height=0.6", "geometry.water_depth=0.3",
+                          "geometry.dx=0.02", "physics.c0=15"}},
+        WedgeCombination{"dropped_from_above",
+                         {"wedge.deadrise_deg=45", "wedge.drop_height=0.004", "motion.velocity=2.0",
+                          "geometry.tank_width=1.0", "geometry.tank_height=0.8",
+                          "geometry.water_depth=0.4", "geometry.dx=0.03", "physics.c0=25"}}),
+    [](const ::testing::TestParamInfo<WedgeCombination>& i) { return std::string(i.param.name); });

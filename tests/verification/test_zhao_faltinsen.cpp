@@ -292,7 +292,22 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(zhao_faltinsen_acceptance, *utf::disabled())
 
 BOOST_AUTO_TEST_CASE(sweep) {
-  const SuiteResults r = run_zhao_faltinsen_suite(options_for("acceptance", {0.010, 0.008, 0.006}));
+  SuiteResults r = run_zhao_faltinsen_suite(options_for("acceptance", {0.010, 0.008, 0.006}));
+  if (std::getenv("SLAMSPH_ZF_DEADRISES") || std::getenv("SLAMSPH_ZF_RESOLUTIONS")) {
+    // A narrowed sweep judges only what it ran: the metrics of the cases and resolutions left out
+    // are dropped (and said so), not failed.
+    std::size_t dropped = 0;
+    std::vector<Verdict> kept;
+    for (const Verdict& v : r.verdicts)
+      if (v.case_name == "(not computed)")
+        ++dropped;
+      else
+        kept.push_back(v);
+    r.verdicts = std::move(kept);
+    r.notes.push_back("Narrowed sweep (SLAMSPH_ZF_DEADRISES / SLAMSPH_ZF_RESOLUTIONS): " +
+                      std::to_string(dropped) +
+                      " metrics of the cases and resolutions not run are not judged here.");
+  }
   testing::write_results(r);
   for (const Verdict& v : r.verdicts)
     BOOST_TEST(v.case_name != "(not computed)", v.metric << ": " << v.detail);
