@@ -304,3 +304,34 @@ INSTANTIATE_TEST_SUITE_P(
                           "geometry.tank_width=1.0", "geometry.tank_height=0.8",
                           "geometry.water_depth=0.4", "geometry.dx=0.03", "physics.c0=25"}}),
     [](const ::testing::TestParamInfo<WedgeCombination>& i) { return std::string(i.param.name); });
+
+TEST(WedgeFromCaseFile, FreeFallOfAnyDeadriseBreadthMassAndSpeed) {
+  // The free-fall case with deadrise, breadth, mass per unit depth, start speed, drop height, tank
+  // and depth all set from --set: the body carries the mass asked for and, in the air before
+  // contact, falls as y = y0 - v0 t - g t^2 / 2 (the predictor-corrector is exact for constant
+  // acceleration; round-off over a few dozen steps).
+  const std::vector<std::string> ov = {
+      "wedge.deadrise_deg=36.8", "wedge.breadth=0.5",      "wedge.height=0.2",
+      "wedge.drop_height=0.2",   "motion.body_mass=57.5",  "motion.velocity=1.2",
+      "geometry.dx=0.025",       "geometry.tank_width=1.6", "geometry.tank_height=1.0",
+      "geometry.water_depth=0.5", "output.snapshot_interval=0"};
+  const Scene s =
+      load_scene(std::string(SLAMSPH_SOURCE_DIR) + "/verification/cases/free_fall/wedge_free_fall.toml", ov);
+  Simulation sim(s);
+  ASSERT_NE(sim.body(), nullptr);
+  EXPECT_TRUE(sim.body()->free);
+  EXPECT_EQ(sim.body()->mass.mass, 57.5);
+  const double y0 = sim.body()->keel().y, t0 = sim.time();
+  EXPECT_NEAR(y0 - sim.surface(), 0.2, 1e-12);
+  const double g = -s.gravity;
+  int steps = 0;
+  while (steps < 40) {
+    ASSERT_TRUE(sim.step().ok());
+    ++steps;
+    const double t = sim.time() - t0;
+    if (sim.body()->keel().y - sim.surface() < 3.0 * sim.smoothing_length()) break;  // water near
+    EXPECT_NEAR(sim.body()->keel().y, y0 - 1.2 * t - 0.5 * g * t * t, 1e-12) << "step " << steps;
+    EXPECT_NEAR(sim.body()->state.vy, -1.2 - g * t, 1e-12);
+  }
+  EXPECT_GT(steps, 20);
+}

@@ -78,8 +78,11 @@ void check_every_metric_judged(const HydrostaticPlan& plan) {
 void check_kind(const HydrostaticPlan& plan, const std::string& kind) {
   const std::size_t n = testing::check_verdicts(
       results(plan).verdicts, [&](const Verdict& v) { return kind_of(v.metric) == kind; });
-  // Per resolution (or per probe and resolution) for all kinds; per probe for the orders.
-  BOOST_TEST(n >= (kind == "pressure_order" ? 1u : plan.layers.size()), kind << " has " << n << " verdicts");
+  // Per resolution (or per probe and resolution) for most kinds; per probe for the orders; the
+  // kinetic-energy growth at the finest resolution only (the Done-when's).
+  const std::size_t want =
+      kind == "pressure_order" || kind == "ke_growth" ? 1u : plan.layers.size();
+  BOOST_TEST(n >= want, kind << " has " << n << " verdicts");
 }
 
 }  // namespace
