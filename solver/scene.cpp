@@ -603,8 +603,8 @@ void read_probes(Section& root, Scene& s, Loader& L) {
 }
 
 // Checks that relate several keys; run only once every key read was valid.
-void check_tank(Scene& s, Loader& L) {
-  const TankGeometry& t = s.tank;
+// The scheme options that depend on the scene: the viscous penalty needs a solid.
+void check_scheme(const Scene& s, Loader& L) {
   if (s.scheme.viscous_penalty && s.kind != SceneKind::Wedge)
     L.fail("scheme.viscous_penalty", "expected false in a scene without a solid body (kind = \"" +
                                          std::string(kind_name(s.kind)) +
@@ -613,6 +613,10 @@ void check_tank(Scene& s, Loader& L) {
     L.fail("scheme.solid_viscosity", "expected a solid viscosity above the fluid's (" +
                                          show(s.fluid.viscosity) + " m^2/s), got " +
                                          show(s.scheme.solid_viscosity));
+}
+
+void check_tank(Scene& s, Loader& L) {
+  const TankGeometry& t = s.tank;
   if (t.water_depth > t.height) {
     L.fail("geometry.water_depth", "expected a still-water depth no larger than the tank height (" +
                                        show(t.height) + " m), got " + show(t.water_depth));
@@ -782,6 +786,7 @@ Scene read_document(Value doc, const std::string& path, const std::vector<std::s
 
   L.finish(doc);
   check_tank(s, L);
+  check_scheme(s, L);
   if (s.kind == SceneKind::Wedge) check_wedge(s, L);
   L.finish(doc);
   return s;

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "solver/cell_grid.hpp"
+#include "solver/neighbour_list.hpp"
 #include "solver/particles.hpp"
 #include "solver/scheme.hpp"
 
@@ -29,6 +30,15 @@ inline Box lattice_box(int n, double dx) { return Box{-dx, -dx, (n + 1) * dx, (n
 inline bool interior(const Particles& P, std::size_t i, int n, double dx, double margin) {
   const double L = n * dx;
   return P.x[i] > margin && P.x[i] < L - margin && P.y[i] > margin && P.y[i] < L - margin;
+}
+
+// Sorts the particles into cell order in `box` and builds the scheme's neighbour lists.
+inline NeighbourList sorted_neighbour_list(Particles& P, const Box& box, const Scheme& scheme) {
+  CellGrid grid(box, scheme.list_radius());
+  grid.sort(P);
+  NeighbourList list;
+  list.build(P, grid, scheme.list_radius());
+  return list;
 }
 
 }  // namespace slamsph::testing

@@ -15,6 +15,7 @@
 using namespace slamsph;
 using slamsph::testing::interior;
 using slamsph::testing::lattice_box;
+using slamsph::testing::sorted_neighbour_list;
 using slamsph::testing::square_lattice;
 
 namespace {
@@ -50,10 +51,7 @@ TEST(GradientCorrection, ReproducesLinearFieldsOnPerturbedParticles) {
   SchemeConfig c = quintic_config(dx);
   const Scheme scheme(c, kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
-  grid.sort(P);
-  NeighbourList list;
-  list.build(P, grid, scheme.list_radius());
+  const NeighbourList list = sorted_neighbour_list(P, lattice_box(n, dx), scheme);
   scheme.kernel_sums(P, list, false);
   scheme.gradient_correction(P, list);
 
@@ -92,10 +90,7 @@ TEST(GradientCorrection, GuardKeepsIsolatedParticlesUncorrected) {
   P.add(0.51, 0.5, 1000.0, Phase::Fluid);  // a pair: M has rank one
   const Scheme scheme(quintic_config(0.01), kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(Box{0, 0, 1, 1}, scheme.list_radius());
-  grid.sort(P);
-  NeighbourList list;
-  list.build(P, grid, scheme.list_radius());
+  const NeighbourList list = sorted_neighbour_list(P, Box{0, 0, 1, 1}, scheme);
   scheme.kernel_sums(P, list, false);
   scheme.gradient_correction(P, list);
   for (std::size_t i = 0; i < 2; ++i) {
@@ -114,10 +109,7 @@ TEST(DensityFilter, KeepsAConstantField) {
   for (double& r : P.rho) r = 1012.5;
   const Scheme scheme(quintic_config(dx), kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
-  grid.sort(P);
-  NeighbourList list;
-  list.build(P, grid, scheme.list_radius());
+  const NeighbourList list = sorted_neighbour_list(P, lattice_box(n, dx), scheme);
   scheme.kernel_sums(P, list, true);
   // (3.39) is a Shepard average: exact for a constant, edges and disorder included.
   for (double r : P.rho) EXPECT_NEAR(r, 1012.5, 1e-10);
@@ -134,10 +126,7 @@ TEST(DensityFilter, SmoothsANoisyField) {
   c.filter_free_surface = true;  // the Shepard average itself, everywhere
   const Scheme scheme(c, kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
-  grid.sort(P);
-  NeighbourList list;
-  list.build(P, grid, scheme.list_radius());
+  const NeighbourList list = sorted_neighbour_list(P, lattice_box(n, dx), scheme);
   auto variance = [&] {
     double s = 0, s2 = 0;
     for (double r : P.rho) s += r, s2 += r * r;
@@ -162,10 +151,7 @@ TEST(ParticleShifting, ZeroOnAPerfectLattice) {
   for (std::size_t i = 0; i < P.size(); ++i) P.vx[i] = u(rng), P.vy[i] = u(rng);
   const Scheme scheme(quintic_config(dx), kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
-  grid.sort(P);
-  NeighbourList list;
-  list.build(P, grid, scheme.list_radius());
+  const NeighbourList list = sorted_neighbour_list(P, lattice_box(n, dx), scheme);
   scheme.kernel_sums(P, list, false);
   const double support = scheme.support();
   int interior_count = 0;
@@ -197,10 +183,7 @@ TEST(ParticleShifting, PushesACrowdedParticleAway) {
   for (std::size_t i = 0; i < P.size(); ++i) P.vx[i] = (i % 2) ? 0.1 : -0.1;
   const Scheme scheme(quintic_config(dx), kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
-  grid.sort(P);
-  NeighbourList list;
-  list.build(P, grid, scheme.list_radius());
+  const NeighbourList list = sorted_neighbour_list(P, lattice_box(n, dx), scheme);
   scheme.kernel_sums(P, list, false);
   for (std::size_t i = 0; i < P.size(); ++i)
     if (P.id[i] == c) {
@@ -221,10 +204,7 @@ TEST(DensityFilter, LeavesFreeSurfaceParticlesAlone) {
   const std::vector<double> before = P.rho;
   const Scheme scheme(quintic_config(dx), kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
-  grid.sort(P);
-  NeighbourList list;
-  list.build(P, grid, scheme.list_radius());
+  const NeighbourList list = sorted_neighbour_list(P, lattice_box(n, dx), scheme);
   scheme.kernel_sums(P, list, true);
   std::uint16_t max_count = 0;
   for (auto c : P.neighbours) max_count = std::max(max_count, c);
@@ -263,10 +243,7 @@ TEST(WallPressure, ExtrapolationHoldsTheHydrostaticPressureAtTheWalls) {
   c.params.gravity = -g;
   const Scheme scheme(c, kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
-  grid.sort(P);
-  NeighbourList list;
-  list.build(P, grid, scheme.list_radius());
+  const NeighbourList list = sorted_neighbour_list(P, lattice_box(n, dx), scheme);
   for (std::size_t i = 0; i < P.size(); ++i) P.rho[i] = kEos.density(1000.0 * g * (H - P.y[i]));
   scheme.kernel_sums(P, list, false);
   scheme.pressure(P);
@@ -311,10 +288,7 @@ TEST(WallPressure, ParticlesWithoutFluidTakeZeroAndTheBodyItsAcceleration) {
   c.params.gravity = 0.0;
   const Scheme scheme(c, kEos);
   P.allocate_scratch(scheme.fields());
-  CellGrid grid(Box{-dx, -dx, 6.0, 6.0}, scheme.list_radius());
-  grid.sort(P);
-  NeighbourList list;
-  list.build(P, grid, scheme.list_radius());
+  const NeighbourList list = sorted_neighbour_list(P, Box{-dx, -dx, 6.0, 6.0}, scheme);
   scheme.kernel_sums(P, list, false);
   for (double& r : P.rho) r = 1000.0;
   scheme.pressure(P);
@@ -363,10 +337,7 @@ TEST(Momentum, PlainPressureGradientConservesMomentumAndTheCorrectedOneDoesNot) 
     c.correct_pressure_gradient = correct_pressure;
     const Scheme scheme(c, kEos);
     P.allocate_scratch(scheme.fields());
-    CellGrid grid(lattice_box(n, dx), scheme.list_radius());
-    grid.sort(P);
-    NeighbourList list;
-    list.build(P, grid, scheme.list_radius());
+    const NeighbourList list = sorted_neighbour_list(P, lattice_box(n, dx), scheme);
     for (std::size_t i = 0; i < P.size(); ++i)
       P.rho[i] = 1000.0 + 5.0 * std::sin(40.0 * P.x[i]) * std::cos(30.0 * P.y[i]);
     scheme.evaluate(P, list, false);
@@ -411,10 +382,7 @@ TEST(ViscousPenalty, ViscosityRisesTowardsTheSolidAndIsTheFluidsBeyondTheSupport
   EXPECT_TRUE(scheme.fields().viscous_penalty);
   P.allocate_scratch(scheme.fields());
   ASSERT_EQ(P.nu.size(), P.size());
-  CellGrid grid(lattice_box(n, dx), scheme.list_radius());
-  grid.sort(P);
-  NeighbourList list;
-  list.build(P, grid, scheme.list_radius());
+  const NeighbourList list = sorted_neighbour_list(P, lattice_box(n, dx), scheme);
   scheme.evaluate(P, list, false);
   const QuinticKernel k(c.h);
   std::vector<double> row_nu(n, 0.0);
@@ -428,7 +396,9 @@ TEST(ViscousPenalty, ViscosityRisesTowardsTheSolidAndIsTheFluidsBeyondTheSupport
     }
     EXPECT_NEAR(P.nu[i], penalty_viscosity(ws / w, nf, ns), 1e-12 * P.nu[i]);
     const double gap = P.y[i] - 3.5 * dx;  // from the top row of the solid
-    if (gap >= k.support) EXPECT_EQ(P.nu[i], nf);
+    if (gap >= k.support) {
+      EXPECT_EQ(P.nu[i], nf);
+    }
     if (std::abs(P.x[i] - 0.5 * n * dx) < dx) row_nu[static_cast<int>(P.y[i] / dx)] = P.nu[i];
   }
   // The first fluid row, dx/2 above the solid's edge, has solid over less than half its support

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,14 +22,31 @@ namespace slamsph::verification::suites {
 class MetricBook {
  public:
   explicit MetricBook(const std::filesystem::path& file) : metrics_(load_case_metrics(file)) {}
+  // Only the metrics whose names start with "<variant>." (a suite run as one of several variants
+  // that share a metrics file); the file must hold at least one.
+  MetricBook(const std::filesystem::path& file, const std::string& variant) {
+    const std::string prefix = variant + ".";
+    const CaseMetrics all = load_case_metrics(file);
+    metrics_.source_path = all.source_path;
+    for (const std::string& name : all.order)
+      if (name.compare(0, prefix.size(), prefix) == 0) {
+        metrics_.by_name.emplace(name, all.at(name));
+        metrics_.order.push_back(name);
+      }
+    if (metrics_.order.empty())
+      throw std::runtime_error(file.string() + ": no metric starts with '" + prefix + "'");
+  }
 
   const CaseMetrics& metrics() const { return metrics_; }
+  bool wants(const std::string& name) const { return metrics_.contains(name); }
 
-  // The verdict of `value` for metric `name` of the file, filed under `case_name`. A metric the
-  // file does not know is a failed verdict (a computed value without a tolerance is a defect).
-  void record(const std::string& case_name, const std::string& name, double value) {
+  // The verdict of `value` for metric `name` of the file, filed under `case_name`, with `extra`
+  // appended to its detail. A metric the file does not know is a failed verdict (a computed value
+  // without a tolerance is a defect).
+  void record(const std::string& case_name, const std::string& name, double value,
+              const std::string& extra = "") {
+    Verdict v;
     if (!metrics_.contains(name)) {
-      Verdict v;
       v.case_name = case_name;
       v.metric = name;
       v.value = value;
@@ -36,14 +54,25 @@ class MetricBook {
       v.reason = "no tolerance for this metric";
       v.passed = false;
       v.detail = "metric '" + name + "' is missing from " + metrics_.source_path;
-      verdicts_.push_back(v);
-      return;
+    } else {
+      recorded_.insert(name);
+      v = evaluate(metrics_.at(name), value, case_name);
     }
-    recorded_.insert(name);
-    verdicts_.push_back(evaluate(metrics_.at(name), value, case_name));
+    if (!extra.empty()) v.detail += "; " + extra;
+    verdicts_.push_back(v);
   }
 
-  // All verdicts; every metric of the file that was not recorded becomes a failed verdict.
+  // A metric of the file not judged for a stated reason (its reference is not available): neither
+  // a verdict nor a failure, and listed by skipped().
+  void skip(const std::string& name, const std::string& why) {
+    if (!wants(name)) return;
+    recorded_.insert(name);
+    skipped_.push_back(name + " (" + why + ")");
+  }
+  const std::vector<std::string>& skipped() const { return skipped_; }
+
+  // All verdicts; every metric of the file that was neither recorded nor skipped becomes a failed
+  // verdict.
   std::vector<Verdict> finish() const {
     std::vector<Verdict> out = verdicts_;
     for (const std::string& name : metrics_.order)
@@ -59,7 +88,7 @@ class MetricBook {
         v.reason = s.reason;
         v.passed = false;
         v.detail = "the metrics file expects this metric (" + s.source +
-                   ") but the suite did not compute it";
+                   ") but the suite did not compute it (is its case or resolution in the run list?)";
         out.push_back(v);
       }
     return out;
@@ -69,6 +98,7 @@ class MetricBook {
   CaseMetrics metrics_;
   std::vector<Verdict> verdicts_;
   std::set<std::string> recorded_;
+  std::vector<std::string> skipped_;
 };
 
 class WallClock {

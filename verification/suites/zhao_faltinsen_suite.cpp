@@ -225,87 +225,6 @@ double collapse_spread(const std::vector<CpProfile>& profiles, double zeta_hi, i
 
 namespace {
 
-// The metrics of one variant: those of the file whose names start with "<variant>.". A computed
-// value without a tolerance and an expected metric left uncomputed are failed verdicts; a metric
-// skipped for a stated reason (its reference is not available) is neither a verdict nor a failure.
-class VariantBook {
- public:
-  VariantBook(const fs::path& file, const std::string& variant) : prefix_(variant + ".") {
-    const CaseMetrics all = load_case_metrics(file);
-    metrics_.source_path = all.source_path;
-    for (const std::string& name : all.order)
-      if (name.compare(0, prefix_.size(), prefix_) == 0) {
-        metrics_.by_name.emplace(name, all.at(name));
-        metrics_.order.push_back(name);
-      }
-    if (metrics_.order.empty())
-      throw std::runtime_error(
-          fmt::format("{}: no metric starts with '{}'", file.string(), prefix_));
-  }
-
-  bool wants(const std::string& name) const { return metrics_.contains(name); }
-  const MetricSpec* spec(const std::string& name) const {
-    return wants(name) ? &metrics_.at(name) : nullptr;
-  }
-
-  void record(const std::string& case_name, const std::string& name, double value,
-              const std::string& extra = "") {
-    handled_.insert(name);
-    Verdict v;
-    if (!wants(name)) {
-      v.case_name = case_name;
-      v.metric = name;
-      v.value = value;
-      v.comparison = "?";
-      v.reason = "no tolerance for this metric";
-      v.passed = false;
-      v.detail = "metric '" + name + "' is missing from " + metrics_.source_path;
-    } else {
-      v = evaluate(metrics_.at(name), value, case_name);
-    }
-    if (!extra.empty()) v.detail += "; " + extra;
-    verdicts_.push_back(v);
-  }
-
-  void skip(const std::string& name, const std::string& why) {
-    if (!wants(name)) return;
-    handled_.insert(name);
-    skipped_.push_back(name + " (" + why + ")");
-  }
-
-  const std::vector<std::string>& skipped() const { return skipped_; }
-  const std::vector<Verdict>& verdicts() const { return verdicts_; }
-
-  std::vector<Verdict> finish() const {
-    std::vector<Verdict> out = verdicts_;
-    for (const std::string& name : metrics_.order)
-      if (handled_.count(name) == 0) {
-        const MetricSpec& s = metrics_.at(name);
-        Verdict v;
-        v.case_name = "(not computed)";
-        v.metric = name;
-        v.value = 0.0;
-        v.tolerance = s.tolerance;
-        v.comparison = to_string(s.comparison);
-        v.expected = s.expected;
-        v.reason = s.reason;
-        v.passed = false;
-        v.detail =
-            "the metrics file expects this metric (" + s.source +
-            ") but the suite did not compute it (is its resolution or case in the run list?)";
-        out.push_back(v);
-      }
-    return out;
-  }
-
- private:
-  std::string prefix_;
-  CaseMetrics metrics_;
-  std::vector<Verdict> verdicts_;
-  std::set<std::string> handled_;
-  std::vector<std::string> skipped_;
-};
-
 std::string g3(double v) { return format_significant(v, 3); }
 std::string g4(double v) { return format_significant(v, 4); }
 
@@ -580,7 +499,7 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
       opt.cases_dir.empty() ? verification_cases_dir() / "zhao_faltinsen" : opt.cases_dir;
   const fs::path metrics_file =
       opt.metrics_file.empty() ? cases_dir / "metrics.toml" : opt.metrics_file;
-  VariantBook book(metrics_file, opt.variant);
+  suites::MetricBook book(metrics_file, opt.variant);
   const ReferenceSearchPath refs =
       opt.references ? *opt.references : ReferenceSearchPath::standard();
 
