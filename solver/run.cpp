@@ -104,15 +104,18 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
                                    "max_density_deviation", "max_speed", "free_surface_particles"};
   for (const auto& probe : scene.probes) columns.push_back("probe_" + probe.name);
   const std::size_t body_column = columns.size();
+  const bool linear_sensors = scene.sensors.reading == SensorReading::Linear;
   if (sim.body()) {
     // The keel's height above the still surface, its vertical velocity, the fluid force on the
     // body, and each face sensor's pressure with its Shepard weight (about 1/2 with full fluid
-    // support on one side of a flat face, less where the support is cut off).
+    // support on one side of a flat face, less where the support is cut off), and the other
+    // reading of the same sensor (sensor_k_linear or sensor_k_shepard) to set beside it.
     for (const char* c : {"body_z", "body_vy", "body_force_x", "body_force_y", "body_theta"})
       columns.push_back(c);
     for (std::size_t k = 0; k < sim.body()->sensors.size(); ++k) {
       columns.push_back("sensor_" + std::to_string(k));
       columns.push_back("sensor_" + std::to_string(k) + "_weight");
+      columns.push_back("sensor_" + std::to_string(k) + (linear_sensors ? "_shepard" : "_linear"));
     }
     const auto& sensors = sim.body()->sensors;
     std::vector<double> arcs;
@@ -151,6 +154,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
       for (const ProbeReading& r : sim.sensor_readings()) {
         row[c++] = r.pressure;
         row[c++] = r.weight;
+        row[c++] = linear_sensors ? r.shepard : r.linear;
       }
     }
     file.append_series(row);

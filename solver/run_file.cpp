@@ -784,6 +784,12 @@ std::vector<double> RunFileReader::series(const std::string& path, const std::st
   return read_doubles(path, "/series/" + column);
 }
 
+bool RunFileReader::has_series(const std::string& path, const std::string& column) {
+  ErrorSilencer quiet;
+  Hid file = open_for_reading(path);
+  return object_exists(file.get(), "/series") && object_exists(file.get(), "/series/" + column);
+}
+
 std::vector<std::string> RunFileReader::snapshot_groups(const std::string& path) {
   ErrorSilencer quiet;
   Hid file = open_for_reading(path);

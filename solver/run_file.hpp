@@ -84,6 +84,7 @@ struct RunFileReader {
   static std::string string_attribute(const std::string& path, const std::string& name);
   static double double_attribute(const std::string& path, const std::string& name);
   static std::vector<double> series(const std::string& path, const std::string& column);
+  static bool has_series(const std::string& path, const std::string& column);
   static std::vector<std::string> snapshot_groups(const std::string& path);
   static std::vector<double> snapshot_dataset(const std::string& path, const std::string& group,
                                               const std::string& name);

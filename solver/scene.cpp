@@ -185,6 +185,10 @@ const char* motion_name(MotionKind k) {
   return "constant_velocity";
 }
 
+const char* sensor_reading_name(SensorReading r) {
+  return r == SensorReading::Shepard ? "shepard" : "linear";
+}
+
 const char* kind_name(SceneKind k) {
   switch (k) {
     case SceneKind::Tank: return "tank";
@@ -462,6 +466,16 @@ void read_wedge(Section& root, Scene& s, Loader& L) {
     t.integer("count", s.sensors.count, "an integer >= 1", [](int n) { return n >= 1; });
     t.number("offset", s.sensors.offset, "a distance from the face >= 0 in units of dx",
              non_negative);
+    std::string reading = sensor_reading_name(s.sensors.reading);
+    if (t.string("reading", reading)) {
+      if (reading == "shepard")
+        s.sensors.reading = SensorReading::Shepard;
+      else if (reading == "linear")
+        s.sensors.reading = SensorReading::Linear;
+      else
+        L.fail(t.key_name("reading"),
+               "unknown sensor reading " + quote(reading) + "; expected one of shepard, linear");
+    }
   }
 }
 
@@ -873,6 +887,7 @@ std::string Scene::resolved_options() const {
     o << "\n[sensors]\n";
     integer("count", sensors.count);
     num("offset", sensors.offset);
+    str("reading", sensor_reading_name(sensors.reading));
   }
 
   o << "\n[physics]\n";

@@ -70,11 +70,18 @@ struct BodyMotion {
   double angular_velocity = 0.0;  // at the start, counter-clockwise [rad/s] (with rotation)
 };
 
-// Pressure sensors along the right face from keel to knuckle, read by Shepard interpolation of
-// the fluid pressure at `offset` dx outside the face.
+// How a sensor turns the fluid particles in reach into a pressure (see ProbeReading).
+enum class SensorReading { Shepard, Linear };
+
+// Pressure sensors along the right face from keel to knuckle, reading the fluid pressure at
+// `offset` dx outside the face.
 struct SensorLine {
   int count = 25;       // thesis: 25
   double offset = 0.0;  // distance from the face into the water, in units of dx
+  // On the face the support is one-sided: Shepard reads the field about 0.6 h inside the water,
+  // linear extrapolates the fluid's pressure plane to the face itself. The run file records the
+  // other reading beside the chosen one.
+  SensorReading reading = SensorReading::Shepard;
 };
 
 struct FluidProperties {

@@ -31,11 +31,21 @@ struct Diagnostics {
 enum class Failure { None, NotFinite, DensityOutOfBounds, ParticleEscaped, TimeStepCollapse };
 std::string to_string(Failure f);
 
-// A Shepard interpolation of the fluid pressure at a point: p = sum p_j W V_j / sum W V_j over
-// fluid particles, and its weight sum W V_j (about 1 with a full support, 1/2 on a flat wall).
+// A reading of the fluid pressure at a point from the fluid particles within the support.
+// weight is the Shepard sum W V_j (about 1 with a full support, 1/2 on a flat wall).
+//   Shepard: p = sum p_j W V_j / sum W V_j, a convex average of the particle pressures; where the
+//     support is cut off (on a wall) it is the field at the fluid's weighted centroid, about
+//     0.6 h inside the water.
+//   Linear: the weighted least-squares plane through the p_j evaluated at the point, first-order
+//     consistent (exact for a linear field on a flat wall); it falls back to Shepard where the
+//     fluid fills less than 80 % of a one-sided support or is too thin to fix a plane (probe()).
+//     On a wall it extrapolates whatever normal gradient the particles carry, including that of
+//     the layer next to the wall.
 struct ProbeReading {
-  double pressure = 0.0;  // NaN where no fluid particle is within the support
+  double pressure = 0.0;  // the reading asked for; NaN where no fluid particle is in reach
   double weight = 0.0;
+  double shepard = 0.0;   // both readings, whichever `pressure` is
+  double linear = 0.0;
 };
 
 // A wedge scene's body: its motion, mass properties and pressure sensors.
@@ -84,8 +94,8 @@ class Simulation {
   // Pressure from the current density (3.33): the corrector leaves p at the half step, so output
   // calls this first to report p consistent with rho at t^{n+1}.
   void refresh_pressure() { scheme_.pressure(P_); }
-  // Shepard interpolation of the fluid pressure at a point.
-  ProbeReading probe(double x, double y) const;
+  // The fluid pressure at a point, read as asked (Shepard unless stated).
+  ProbeReading probe(double x, double y, SensorReading reading = SensorReading::Shepard) const;
   double probe_pressure(double x, double y) const { return probe(x, y).pressure; }
   // The wedge, when the scene has one.
   const Body* body() const { return body_ ? &*body_ : nullptr; }

@@ -437,6 +437,11 @@ TEST(Scene, WedgeTablesAndTheirChecks) {
   expect_error(wedge + "[motion]\nkind = \"spinning\"\n", {"t.toml", "motion.kind", "unknown motion"});
   expect_error(wedge + "[motion]\nvelocity = 0.0\n", {"t.toml", "motion.velocity", "positive entry speed"});
   expect_error(wedge + "[sensors]\ncount = 0\n", {"t.toml", "sensors.count", "integer >= 1"});
+  EXPECT_EQ(s.sensors.reading, SensorReading::Shepard);
+  EXPECT_EQ(parse(wedge + "[sensors]\nreading = \"linear\"\n").sensors.reading, SensorReading::Linear);
+  const SceneError e = expect_error(wedge + "[sensors]\nreading = \"nearest\"\n",
+                                    {"t.toml", "sensors.reading", "unknown sensor reading \"nearest\""});
+  EXPECT_NE(std::string(e.what()).find("expected one of shepard, linear"), std::string::npos);
   // The wedge tables belong to wedge scenes only.
   expect_error(kMinimal + "[wedge]\ndeadrise_deg = 20.0\n", {"t.toml", "wedge", "unknown table [wedge]"});
   // resolved_options() of a wedge scene reads back to the same scene.

@@ -168,7 +168,7 @@ TEST(RigidityConstraint, ReturnsTheRigidMotionOfARigidVelocityField) {
   }
   P.volume.assign(P.size(), 0.0);
   for (std::size_t j = 0; j < P.size(); ++j) {
-    P.volume[j] = 1e-4 * (1.0 + 0.5 * std::sin(3.0 * j));
+    P.volume[j] = 1e-4 * (1.0 + 0.5 * std::sin(3.0 * static_cast<double>(j)));
     if (P.phase[j] != static_cast<std::uint8_t>(Phase::Solid)) continue;
     M += P.volume[j];
     cx += P.volume[j] * P.x[j];
@@ -334,4 +334,91 @@ TEST(WedgeFromCaseFile, FreeFallOfAnyDeadriseBreadthMassAndSpeed) {
     EXPECT_NEAR(sim.body()->state.vy, -1.2 - g * t, 1e-12);
   }
   EXPECT_GT(steps, 20);
+}
+
+namespace {
+// A still tank whose fluid pressure is overwritten with the linear field p = a + g . x.
+struct LinearPressureTank {
+  static constexpr double a = 2500.0, gx = 700.0, gy = -9810.0;
+  Scene scene;
+  Simulation sim;
+  static Scene make() {
+    Scene s;
+    s.name = "tank";
+    s.dx = 0.02;
+    s.tank.width = 1.0;
+    s.tank.height = 0.8;
+    s.tank.water_depth = 0.5;
+    return s;
+  }
+  LinearPressureTank() : scene(make()), sim(scene) {
+    Particles& P = sim.particles();
+    for (std::size_t j = 0; j < P.size(); ++j) P.p[j] = a + gx * P.x[j] + gy * P.y[j];
+  }
+  static double exact(double x, double y) { return a + gx * x + gy * y; }
+  // The Shepard mean of a linear field is the field at the weighted centroid of the fluid in reach.
+  double at_centroid(double x, double y) const {
+    const Particles& P = sim.particles();
+    double w = 0.0, cx = 0.0, cy = 0.0;
+    with_kernel(scene.scheme.kernel, sim.smoothing_length(), [&](auto kernel) {
+      for (std::size_t j = 0; j < P.size(); ++j) {
+        if (P.phase[j] != static_cast<std::uint8_t>(Phase::Fluid)) continue;
+        const double r = std::hypot(P.x[j] - x, P.y[j] - y);
+        if (r >= kernel.support) continue;
+        const double wv = kernel.W(r) * P.volume[j];
+        w += wv;
+        cx += wv * P.x[j];
+        cy += wv * P.y[j];
+      }
+      return 0;
+    });
+    return exact(cx / w, cy / w);
+  }
+};
+}  // namespace
+
+TEST(SensorReading, LinearReadingIsExactForALinearFieldOnAWall) {
+  // On the bottom (half support) the Shepard value is the field at the fluid's weighted centroid,
+  // about 0.59 h inside the water; the least-squares plane reproduces the linear field at the wall
+  // point itself. In the interior of the symmetric lattice both are exact.
+  LinearPressureTank t;
+  const double h = t.sim.smoothing_length();
+  for (const auto& [x, y] : {std::pair{0.5, 0.0}, std::pair{0.3, 0.0}, std::pair{0.5, 0.25}}) {
+    const ProbeReading lin = t.sim.probe(x, y, SensorReading::Linear);
+    const ProbeReading she = t.sim.probe(x, y, SensorReading::Shepard);
+    EXPECT_NEAR(lin.pressure, t.exact(x, y), 1e-9 * std::abs(t.exact(x, y))) << x << ", " << y;
+    EXPECT_NEAR(she.pressure, t.at_centroid(x, y), 1e-9 * std::abs(t.exact(x, y)));
+    EXPECT_EQ(lin.shepard, she.pressure);  // both readings carried, whichever is asked for
+    EXPECT_EQ(she.linear, lin.pressure);
+    EXPECT_EQ(lin.weight, she.weight);
+    if (y == 0.0) {  // cut support: the centroid lies at least h/2 into the water
+      EXPECT_NEAR(lin.weight, 0.5, 0.01);
+      EXPECT_GT(std::abs(she.pressure - t.exact(x, y)), 0.5 * h * std::abs(t.gy));
+    } else {
+      EXPECT_NEAR(she.pressure, t.exact(x, y), 1e-9 * std::abs(t.exact(x, y)));
+    }
+  }
+}
+
+TEST(SensorReading, LinearReadingFallsBackToShepardWhereTheSupportIsMostlyEmpty) {
+  // In the tank's corner a quarter of the support holds fluid (weight about 1/4, below the 0.4
+  // that the plane needs): the reading is the Shepard value.
+  LinearPressureTank t;
+  const ProbeReading corner = t.sim.probe(0.0, 0.0, SensorReading::Linear);
+  EXPECT_NEAR(corner.weight, 0.25, 0.01);
+  EXPECT_EQ(corner.pressure, corner.shepard);
+  EXPECT_NEAR(corner.pressure, t.at_centroid(0.0, 0.0), 1e-9 * t.a);
+}
+
+TEST(SensorReading, LinearReadingFallsBackToShepardWhereTheFluidIsALine) {
+  // Fluid in reach moved onto one line through the point (a sheet with no thickness): the weight
+  // is above 0.4 but the offsets span no plane, so the reading is the Shepard value.
+  LinearPressureTank t;
+  Particles& P = t.sim.particles();
+  const double x0 = 0.5, y0 = 0.25, support = 3.0 * t.sim.smoothing_length();
+  for (std::size_t j = 0; j < P.size(); ++j)
+    if (std::abs(P.x[j] - x0) < support && std::abs(P.y[j] - y0) < support) P.y[j] = y0;
+  const ProbeReading lin = t.sim.probe(x0, y0, SensorReading::Linear);
+  EXPECT_GT(lin.weight, 0.4);
+  EXPECT_EQ(lin.pressure, lin.shepard);
 }

@@ -69,7 +69,15 @@ WedgeSensorData read_wedge_sensor_data(const std::string& run_file, double beta,
   for (std::size_t k = 0; k < d.arc.size(); ++k) {
     d.pressure.push_back(RunFileReader::series(run_file, "sensor_" + std::to_string(k)));
     d.weight.push_back(RunFileReader::series(run_file, "sensor_" + std::to_string(k) + "_weight"));
+    for (const char* name : {"linear", "shepard"}) {
+      const std::string column = "sensor_" + std::to_string(k) + "_" + name;
+      if (!RunFileReader::has_series(run_file, column)) continue;
+      d.other.push_back(RunFileReader::series(run_file, column));
+      d.other_name = name;
+    }
   }
+  if (!d.other.empty() && d.other.size() != d.arc.size())
+    throw std::runtime_error(run_file + ": a second reading for some sensors only");
   return d;
 }
 
@@ -250,6 +258,12 @@ struct RunMeasure {
   std::optional<CurveComparison> cmp;                // against the case's own digitised curve
   double mlm_lower = 0.0;           // relative L2 against the MLM over zeta in [-1, 0]
   double contact = 0.0;             // mean Shepard weight of the lower-face readings
+  // The same pooling of the other reading of the sensors, where the run file has it (not judged).
+  std::string other_name;
+  std::optional<CpProfile> pooled_other;
+  ProfilePeak peak_other;
+  std::optional<CurveComparison> cmp_other;
+  double mlm_lower_other = 0.0;
   std::vector<CpProfile> at_times;  // instantaneous profiles at kCollapseTimes
   double collapse = 0.0;
   double collapse_hi = 0.0;
@@ -311,6 +325,18 @@ bool reusable(const std::string& file, const Scene& scene) {
   }
 }
 
+// Relative L2 of the pooled profile over zeta in [-1, 0] against the MLM of the deadrise.
+double lower_face_against_mlm(const CpProfile& pooled, double beta) {
+  std::vector<double> e, r;
+  for (std::size_t i = 0; i < pooled.zeta.size(); ++i)
+    if (pooled.zeta[i] <= 0.0) {
+      const double ref = mlm_cp(beta, std::max(-1.0, pooled.zeta[i]));
+      e.push_back(pooled.cp[i] - ref);
+      r.push_back(ref);
+    }
+  return r.empty() ? std::numeric_limits<double>::quiet_NaN() : norms_of(e).l2 / norms_of(r).l2;
+}
+
 void measure_run(const CaseResult& cr, RunMeasure& m) {
   const WedgeSensorData d = read_wedge_sensor_data(m.run_file, cr.beta, cr.V, cr.rho0);
   const double T = cr.T;
@@ -343,29 +369,37 @@ void measure_run(const CaseResult& cr, RunMeasure& m) {
   m.cf_pair = n ? sum_p / n : std::numeric_limits<double>::quiet_NaN();
   m.cf_sensor = n ? sum_s / n : std::numeric_limits<double>::quiet_NaN();
 
-  // Lower face against the MLM.
-  {
-    std::vector<double> e, r;
-    for (std::size_t i = 0; i < m.pooled.zeta.size(); ++i)
-      if (m.pooled.zeta[i] <= 0.0) {
-        const double ref = mlm_cp(cr.beta, std::max(-1.0, m.pooled.zeta[i]));
-        e.push_back(m.pooled.cp[i] - ref);
-        r.push_back(ref);
-      }
-    m.mlm_lower =
-        r.empty() ? std::numeric_limits<double>::quiet_NaN() : norms_of(e).l2 / norms_of(r).l2;
-  }
+  m.mlm_lower = lower_face_against_mlm(m.pooled, cr.beta);
 
   // Against the case's own digitised curve, over [-1, zeta_cut].
-  if (cr.curve && cr.c->own_reference) {
+  auto against_curve = [&](const CpProfile& pooled) {
     std::vector<double> z, c;
-    for (std::size_t i = 0; i < m.pooled.zeta.size(); ++i)
-      if (m.pooled.zeta[i] <= cr.zeta_cut) {
-        z.push_back(m.pooled.zeta[i]);
-        c.push_back(m.pooled.cp[i]);
+    for (std::size_t i = 0; i < pooled.zeta.size(); ++i)
+      if (pooled.zeta[i] <= cr.zeta_cut) {
+        z.push_back(pooled.zeta[i]);
+        c.push_back(pooled.cp[i]);
       }
     const Interpolant ref(*cr.curve, InterpolationMethod::Steffen);
-    m.cmp = compare_to_reference(z, c, ref);
+    return compare_to_reference(z, c, ref);
+  };
+  const bool own_curve = cr.curve && cr.c->own_reference;
+  if (own_curve) m.cmp = against_curve(m.pooled);
+
+  // The other reading of the same run, for the report (not judged).
+  m.pooled_other.reset();
+  m.cmp_other.reset();
+  m.other_name = d.other_name;
+  if (!d.other.empty()) {
+    WedgeSensorData ds = d;
+    ds.pressure = d.other;
+    m.pooled_other = bin_by_zeta(similarity_samples(ds, kPoolStart * T, kPoolEnd * T), -1.0, 2.0);
+    if (m.pooled_other->cp.empty()) {
+      m.pooled_other.reset();
+    } else {
+      m.peak_other = profile_peak(*m.pooled_other, kPeakZetaMax);
+      if (own_curve) m.cmp_other = against_curve(*m.pooled_other);
+      m.mlm_lower_other = lower_face_against_mlm(*m.pooled_other, cr.beta);
+    }
   }
 
   // Collapse: instantaneous profiles at fractions of T, from the keel to the pooled peak.
@@ -691,6 +725,14 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
       if (m.completed)
         fig.series.push_back({"SPH dx = " + m.label + " (t in [0.5, 1] T)", m.pooled.zeta,
                               m.pooled.cp, "linespoints"});
+    // The finest run's other reading of its sensors, to show what the reading changes.
+    for (auto it = cr.runs.rbegin(); it != cr.runs.rend(); ++it)
+      if (it->completed) {
+        if (it->pooled_other)
+          fig.series.push_back({"SPH dx = " + it->label + ", " + it->other_name + " reading",
+                                it->pooled_other->zeta, it->pooled_other->cp, "lines"});
+        break;
+      }
     if (cr.curve)
       fig.series.push_back({cr.c->own_reference ? "Zhao-Faltinsen similarity (digitised)"
                                                 : "Zhao-Faltinsen similarity, 30 deg (digitised)",
@@ -842,6 +884,7 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
                        "face contact weight",
                        "collapse",
                        "spike Cp (t)",
+                       "other reading: Cp_max (zeta), rel L2, lower face vs MLM",
                        "reused"};
   Figure conv;
   conv.name = "convergence";
@@ -892,6 +935,12 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
                                  g3(m.contact),
                                  g3(m.collapse),
                                  fmt::format("{} ({} s)", g3(m.spike_cp), g3(m.spike_t)),
+                                 m.pooled_other
+                                     ? fmt::format("{}: {} ({}), {}, {}", m.other_name,
+                                                   g4(m.peak_other.cp), g3(m.peak_other.zeta),
+                                                   m.cmp_other ? g3(m.cmp_other->rel_l2) : "-",
+                                                   g3(m.mlm_lower_other))
+                                     : "-",
                                  m.reused ? "yes (" + m.code_version + ")" : "no"});
       dx.push_back(m.dx);
       cpm.push_back(m.peak.cp);
@@ -980,16 +1029,16 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
     for (double d : dxs) dxl += (dxl.empty() ? "" : ", ") + mm_label(d);
     std::string cl;
     for (const CaseResult& cr : cases)
-      cl += fmt::format("{}{} deg (c0 = {} m/s, acoustic cap Cp <= 2 c0/V = {}, T = {} s)",
-                        cl.empty() ? "" : "; ", cr.c->deadrise_deg, cr.c0, g3(2.0 * cr.c0 / cr.V),
-                        g4(cr.T));
+      cl += fmt::format(
+          "{}{} deg (water {} m deep, c0 = {} m/s, acoustic cap Cp <= 2 c0/V = {}, T = {} s)",
+          cl.empty() ? "" : "; ", cr.c->deadrise_deg, g3(cr.H), cr.c0, g3(2.0 * cr.c0 / cr.V),
+          g4(cr.T));
     res.notes.insert(
         res.notes.begin(),
         fmt::format(
             "The thesis wedge (breadth 0.718 m, height 0.267 m) driven at V = 1 m/s into the "
-            "thesis "
-            "tank (2.8 m x 1.62 m, water 1.0 m deep), gravity off, keel at the still surface at "
-            "t = 0; cases from `verification/cases/zhao_faltinsen/`: {}; dx = {}; {} OpenMP "
+            "tank of each case file (the thesis tank: 2.8 m x 1.62 m, water 1.0 m deep), gravity "
+            "off, keel at the still surface at t = 0; cases from `verification/cases/zhao_faltinsen/`: {}; dx = {}; {} OpenMP "
             "threads. The similarity window T = B tan(beta) / (pi V) is the time when Wagner's "
             "wetted half-width reaches the knuckle.",
             cl, dxl, opt.threads));
@@ -997,7 +1046,14 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
         res.notes.begin() + 1,
         fmt::format(
             "From sensors to Cp(zeta): zeta = (body_z + s sin beta) / (V t), Cp = p / (0.5 rho0 "
-            "V^2). "
+            "V^2). Each sensor reads on the face the way its case file says (sensors.reading; the "
+            "cases here: Shepard, a convex average of the fluid pressures in reach). The run "
+            "files also carry the linear reading (the weighted least-squares plane through the "
+            "same pressures, evaluated on the face; Shepard where the fluid fills less than 80 % "
+            "of a one-sided support); its pooled peak, L2 and lower-face figure stand beside the "
+            "judged ones in the runs table and the Cp figure, not judged: on a wall moving at "
+            "constant speed the true normal gradient of p is zero, so what the plane "
+            "extrapolates is the particles' own gradient next to the wall. "
             "A reading is used only where its Shepard weight is >= {} (half of the ~0.5 of full "
             "one-sided support: below it the sensor is in the thin jet or in air). Readings in "
             "t in [{}, {}] T are pooled and averaged in zeta bins of {} (time averaging at fixed "
@@ -1080,9 +1136,9 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
         text += fmt::format(
             " Peak and profile: the kernel support 3h = {} m along the face spans delta zeta = "
             "3h sin(beta) / (V t) = {} at the middle of the pooling window, against a similarity "
-            "peak that falls to half its height within delta zeta = {} past it; one-sided Shepard "
-            "interpolation averages the peak with the lower pressures around it, and the jet root "
-            "holds fewer particles than the support. (The acoustic cap 2 c0 / V = {} is {:.1f} x "
+            "peak that falls to half its height within delta zeta = {} past it: the kernel averages "
+            "the peak with the lower pressures around it along the face, and the jet root holds "
+            "fewer particles than the support. (The acoustic cap 2 c0 / V = {} is {:.1f} x "
             "the peak: not the limit.)",
             g3(3.0 * h), g3(kernel_dzeta), width, g3(2.0 * cr.c0 / cr.V),
             2.0 * cr.c0 / cr.V / (cr.table_cp ? *cr.table_cp : mlm_peak(cr.beta).cp));
@@ -1106,7 +1162,7 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
         text += fmt::format(
             " Self-similarity: the keel sensor reads Cp {} (the similarity solution is constant in "
             "time){}. A suspect is the finite depth "
-            "H = {} m of the thesis tank, which the similarity solution takes as infinite: the "
+            "H = {} m of the tank, which the similarity solution takes as infinite: the "
             "image of the wetted plate's far-field dipole in the bottom adds about delta Cp = "
             "pi^2 V t / (4 tan^2(beta) H) to the face, {} at 0.5 T and {} at T (it grows as t, "
             "so it breaks the similarity), and with c0 = {} m/s it reaches the body only after "

@@ -93,6 +93,10 @@ struct WedgeSensorData {
   std::vector<double> body_z;                         // keel height above the still surface [m]
   std::vector<double> force_y;                        // fluid force on the body [N/m]
   std::vector<std::vector<double>> pressure, weight;  // [sensor][row]
+  // The other reading of the same sensors ([sensor][row]; empty in a run file without it) and
+  // its name ("linear" beside a Shepard-read run, "shepard" beside a linear one).
+  std::vector<std::vector<double>> other;
+  std::string other_name;
 };
 
 // Reads the series of a wedge run file (throws RunFileError for a file that is not one).
