@@ -41,14 +41,14 @@ if(SLAMSPH_SANITIZE)
   target_link_options(slamsph_tuning INTERFACE -fsanitize=address,undefined)
 endif()
 
-# The code version recorded in every run file.
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE SLAMSPH_GIT_VERSION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SLAMSPH_GIT_VERSION)
-  set(SLAMSPH_GIT_VERSION "unknown")
-endif()
-set(SLAMSPH_CODE_VERSION "${PROJECT_VERSION}+${SLAMSPH_GIT_VERSION}")
+# The code version recorded in every run file: regenerated at every build (cmake/
+# write_code_version.cmake), so that it names the checkout that was built, not the one configured.
+set(SLAMSPH_VERSION_SOURCE ${CMAKE_BINARY_DIR}/generated/code_version.cpp)
+add_custom_target(slamsph_code_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DPROJECT_VERSION=${PROJECT_VERSION}
+          -DOUT=${SLAMSPH_VERSION_SOURCE} -P ${CMAKE_SOURCE_DIR}/cmake/write_code_version.cmake
+  BYPRODUCTS ${SLAMSPH_VERSION_SOURCE}
+  COMMENT "Code version from git describe")
 
 enable_testing()
 include(GoogleTest)
