@@ -215,6 +215,34 @@ BOOST_AUTO_TEST_CASE(collapse_is_zero_for_one_curve_and_measures_a_spread) {
   BOOST_TEST(std::isnan(collapse_spread({ps[0]}, 0.4)));
 }
 
+BOOST_AUTO_TEST_CASE(bin_spread_is_the_standard_error_of_the_sub_window_means) {
+  // Samples in the bin [0.4, 0.425) over t in [0, 1], ten sub-windows of 0.1: Cp = 6 + a in the
+  // even sub-windows and 6 - a in the odd ones (three samples each); a sample outside the bin and
+  // one outside the time window are ignored.
+  const double a = 0.5;
+  std::vector<CpSample> s;
+  for (int w = 0; w < 10; ++w)
+    for (int j = 0; j < 3; ++j)
+      s.push_back({0.1 * w + 0.02 + 0.03 * j, 0.41, (w % 2 == 0) ? 6.0 + a : 6.0 - a, 0.5, 0});
+  s.push_back({0.55, 0.3, 100.0, 0.5, 0});
+  s.push_back({1.5, 0.41, 100.0, 0.5, 0});
+  const BinSpread b = bin_spread_over_time(s, 0.412, 0.0, 1.0, 10);
+  BOOST_TEST(b.count == 10);
+  BOOST_TEST(b.mean == 6.0, tt::tolerance(1e-12));
+  BOOST_TEST(b.min == 6.0 - a, tt::tolerance(1e-12));
+  BOOST_TEST(b.max == 6.0 + a, tt::tolerance(1e-12));
+  // Ten means at +-a: sample variance 10 a^2 / 9, standard error sqrt(10 a^2 / 9) / sqrt(10).
+  BOOST_TEST(b.std_error == a / 3.0, tt::tolerance(1e-12));
+  // The same value in every sub-window: no spread; sub-windows without a sample do not count.
+  std::vector<CpSample> c;
+  for (int w = 0; w < 10; w += 2) c.push_back({0.1 * w + 0.05, 0.41, 7.0, 0.5, 0});
+  const BinSpread e = bin_spread_over_time(c, 0.41, 0.0, 1.0, 10);
+  BOOST_TEST(e.count == 5);
+  BOOST_TEST(e.std_error == 0.0);
+  BOOST_TEST(std::isnan(bin_spread_over_time(c, 0.41, 0.0, 1.0, 1).std_error));
+  BOOST_CHECK_THROW(bin_spread_over_time(c, 0.41, 1.0, 0.0, 10), std::invalid_argument);
+}
+
 // ---- the coarse variant (dx = 20 mm) ----------------------------------------------------------
 
 BOOST_AUTO_TEST_CASE(coarse_every_metric_of_the_variant_is_judged) {

@@ -150,6 +150,42 @@ CpProfile bin_by_zeta(const std::vector<CpSample>& samples, double zeta_lo, doub
   return p;
 }
 
+BinSpread bin_spread_over_time(const std::vector<CpSample>& samples, double zeta, double t_lo,
+                               double t_hi, int windows, double zeta_lo, double width) {
+  if (!(width > 0.0) || !(t_hi > t_lo) || windows < 1)
+    throw std::invalid_argument("bin_spread_over_time: needs width > 0, t_hi > t_lo, windows >= 1");
+  const double bin = std::floor((zeta - zeta_lo) / width);
+  const double span = (t_hi - t_lo) / windows;
+  std::vector<double> sum(static_cast<std::size_t>(windows), 0.0);
+  std::vector<int> n(static_cast<std::size_t>(windows), 0);
+  for (const CpSample& s : samples) {
+    if (s.t < t_lo || s.t > t_hi || std::floor((s.zeta - zeta_lo) / width) != bin) continue;
+    const auto w = std::min(windows - 1, static_cast<int>((s.t - t_lo) / span));
+    sum[static_cast<std::size_t>(w)] += s.cp;
+    ++n[static_cast<std::size_t>(w)];
+  }
+  std::vector<double> means;
+  for (int w = 0; w < windows; ++w)
+    if (n[static_cast<std::size_t>(w)] > 0)
+      means.push_back(sum[static_cast<std::size_t>(w)] / n[static_cast<std::size_t>(w)]);
+  BinSpread b;
+  b.count = static_cast<int>(means.size());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (means.empty()) return {nan, nan, nan, nan, 0};
+  double mean = 0.0;
+  for (double v : means) mean += v;
+  mean /= static_cast<double>(means.size());
+  double ss = 0.0;
+  for (double v : means) ss += (v - mean) * (v - mean);
+  b.mean = mean;
+  b.min = *std::min_element(means.begin(), means.end());
+  b.max = *std::max_element(means.begin(), means.end());
+  b.std_error = means.size() < 2 ? nan
+                                 : std::sqrt(ss / static_cast<double>(means.size() - 1)) /
+                                       std::sqrt(static_cast<double>(means.size()));
+  return b;
+}
+
 CpProfile profile_at(const WedgeSensorData& d, double t, double min_weight) {
   CpProfile p;
   if (d.time.empty()) return p;
@@ -251,6 +287,7 @@ struct RunMeasure {
   CpProfile pooled;  // Cp(zeta) over the pooling window
   std::size_t pooled_samples = 0;
   ProfilePeak peak;
+  BinSpread peak_spread;  // the peak bin over 0.05 T sub-windows (ringing)
   double cf = 0.0;         // (1/tan b) int Cp dzeta of the pooled profile
   double cf_pair = 0.0;    // mean F_y / (rho V^3 t) of the pair forces over the window
   double cf_sensor = 0.0;  // mean of the instantaneous sensor-integrated coefficient
@@ -346,6 +383,7 @@ void measure_run(const CaseResult& cr, RunMeasure& m) {
   m.pooled = bin_by_zeta(s, -1.0, 2.0);
   if (m.pooled.cp.empty()) throw std::runtime_error(m.run_file + ": no usable sensor reading");
   m.peak = profile_peak(m.pooled, kPeakZetaMax);
+  m.peak_spread = bin_spread_over_time(s, m.peak.zeta, kPoolStart * T, kPoolEnd * T, kSpreadWindows);
   m.cf = force_coefficient(m.pooled.zeta, m.pooled.cp, cr.beta);
 
   // Force time series and their means over the pooling window.
@@ -678,6 +716,12 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
           "pooled peak Cp {} at zeta {} ({} readings, t in [{}, {}] T, weight >= {})",
           g4(m.peak.cp), g3(m.peak.zeta), m.pooled_samples, kPoolStart, kPoolEnd, kMinSensorWeight);
       std::string cp_extra = peak_note;
+      if (std::isfinite(m.peak_spread.std_error))
+        cp_extra += fmt::format(
+            "; ringing: the peak bin read over {} sub-windows of {} T ranges {} to {}, standard "
+            "error of the pooled mean {}",
+            m.peak_spread.count, (kPoolEnd - kPoolStart) / kSpreadWindows, g3(m.peak_spread.min),
+            g3(m.peak_spread.max), g3(m.peak_spread.std_error));
       if (cr.table_cp)
         cp_extra +=
             fmt::format("; {:+.1f} % from the similarity peak {} at zeta {}",
@@ -873,6 +917,7 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
                        "wall/step [s]",
                        "Cp_max",
                        "zeta_max",
+                       "peak bin over 0.05 T sub-windows: range, std error",
                        "rel L1",
                        "rel L2",
                        "rel Linf",
@@ -924,6 +969,11 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
                                  g3(m.wall / std::max(1.0, m.steps)),
                                  g4(m.peak.cp),
                                  g3(m.peak.zeta),
+                                 std::isfinite(m.peak_spread.std_error)
+                                     ? fmt::format("{} to {}, {}", g3(m.peak_spread.min),
+                                                   g3(m.peak_spread.max),
+                                                   g3(m.peak_spread.std_error))
+                                     : "-",
                                  m.cmp ? g3(m.cmp->rel_l1) : "-",
                                  m.cmp ? g3(m.cmp->rel_l2) : "-",
                                  m.cmp ? g3(m.cmp->rel_linf) : "-",
@@ -1127,6 +1177,15 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
             g4(m.peak.cp), 100.0 * (m.peak.cp / *cr.table_cp - 1.0), g4(*cr.table_cp),
             g3(m.peak.zeta), g4(*cr.table_zeta),
             m.cmp ? fmt::format("; relative L2 of Cp(zeta) {}", g3(m.cmp->rel_l2)) : std::string());
+      if (cr.table_cp && std::isfinite(m.peak_spread.std_error) && m.peak_spread.std_error > 0.0)
+        text += fmt::format(
+            " How well the pooled peak is known: read over {} sub-windows of {} T the peak bin "
+            "ranges {} to {} (acoustic ringing); the standard error of the pooled mean is {} "
+            "({:.1f} % of the similarity peak), so the deviation is {:.1f} standard errors.",
+            m.peak_spread.count, (kPoolEnd - kPoolStart) / kSpreadWindows, g3(m.peak_spread.min),
+            g3(m.peak_spread.max), g3(m.peak_spread.std_error),
+            100.0 * m.peak_spread.std_error / *cr.table_cp,
+            std::fabs(m.peak.cp - *cr.table_cp) / m.peak_spread.std_error);
       if (has("cp_max") || has("zeta_max") || has("cp_l2_rel")) {
         const double t_mid = 0.5 * (kPoolStart + kPoolEnd) * cr.T;
         const double h = 1.33 * m.dx;

@@ -131,6 +131,20 @@ struct CpProfile {
 CpProfile bin_by_zeta(const std::vector<CpSample>& samples, double zeta_lo, double zeta_hi,
                       double width = kZetaBinWidth, int min_count = 3);
 
+// How well a pooled bin is known under the acoustic ringing: the bin [zeta_lo + i w, zeta_lo +
+// (i + 1) w) holding zeta is averaged separately over `windows` equal sub-windows of [t_lo, t_hi];
+// std_error = sample std of those means / sqrt(count), count the sub-windows with a sample (NaN
+// below 2). It treats the sub-window means as independent, so a sub-window must outlast the
+// ringing's correlation time (0.05 T: several acoustic crossings of the wetted width).
+struct BinSpread {
+  double mean = 0.0, std_error = 0.0, min = 0.0, max = 0.0;
+  int count = 0;
+};
+BinSpread bin_spread_over_time(const std::vector<CpSample>& samples, double zeta, double t_lo,
+                               double t_hi, int windows, double zeta_lo = -1.0,
+                               double width = kZetaBinWidth);
+inline constexpr int kSpreadWindows = 10;  // sub-windows of 0.05 T over [0.5, 1] T
+
 // The sensors at the recorded row nearest to t (used readings only).
 CpProfile profile_at(const WedgeSensorData& data, double t, double min_weight = kMinSensorWeight);
 
