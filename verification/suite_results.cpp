@@ -554,9 +554,9 @@ std::string gnuplot_script(const Figure& f, const PreparedFigure& p, const fs::p
   std::string s;
   s += "set encoding utf8\n";
   s += "if (strstrt(' '.GPVAL_TERMINALS.' ', ' pngcairo ') > 0) {\n"
-       "  set terminal pngcairo size 900,600 noenhanced\n"
+       "  set terminal pngcairo size 900,720 noenhanced\n"
        "} else {\n"
-       "  set terminal png size 900,600 noenhanced\n"
+       "  set terminal png size 900,720 noenhanced\n"
        "}\n";
   s += "set output " + gp_quote(png.string()) + "\n";
   s += "set title " + gp_quote(f.title) + "\n";
@@ -564,7 +564,8 @@ std::string gnuplot_script(const Figure& f, const PreparedFigure& p, const fs::p
   s += "set ylabel " + gp_quote(f.ylabel) + "\n";
   s += "set grid\n";
   s += "set pointsize 1.3\n";
-  s += "set key outside right top vertical box\n";
+  // Under the plot, in columns: long series labels beside it left the plot a third of the width.
+  s += "set key below box\n";
   if (f.logx) s += "set logscale x\n";
   if (f.logy) s += "set logscale y\n";
   for (std::size_t i = 0; i < p.series.size(); ++i) {
