@@ -564,8 +564,9 @@ std::string gnuplot_script(const Figure& f, const PreparedFigure& p, const fs::p
   s += "set ylabel " + gp_quote(f.ylabel) + "\n";
   s += "set grid\n";
   s += "set pointsize 1.3\n";
-  // Under the plot, in columns: long series labels beside it left the plot a third of the width.
-  s += "set key below box\n";
+  // Above the plot, in columns: long series labels beside it left the plot a third of the width,
+  // and below it gnuplot lets the key overlap the x label.
+  s += "set key above box\n";
   if (f.logx) s += "set logscale x\n";
   if (f.logy) s += "set logscale y\n";
   for (std::size_t i = 0; i < p.series.size(); ++i) {
