@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <set>
@@ -382,6 +383,24 @@ class Section {
     return true;
   }
 
+  // A string naming one of a fixed set of options: out takes the matching value; anything else is
+  // reported as "unknown <what> "<s>"; expected one of <names>".
+  template <class E>
+  void choice(const std::string& key, E& out, const std::string& what,
+              std::initializer_list<std::pair<const char*, E>> options) {
+    std::string name;
+    if (!string(key, name)) return;
+    std::vector<std::string> names;
+    for (const auto& [n, value] : options) {
+      if (name == n) {
+        out = value;
+        return;
+      }
+      names.emplace_back(n);
+    }
+    L_.fail(key_name(key), "unknown " + what + " " + quote(name) + "; expected one of " + join(names));
+  }
+
   bool string(const std::string& key, std::string& out) {
     const Value* v = find(key);
     if (!v) return false;
@@ -422,7 +441,7 @@ void read_tank_geometry(Section& g, Scene& s) {
 }
 
 // [wedge], [motion] and [sensors] of a wedge scene.
-void read_wedge(Section& root, Scene& s, Loader& L) {
+void read_wedge(Section& root, Scene& s) {
   {
     Section w = root.table("wedge");
     WedgeGeometry& g = s.wedge;
@@ -438,19 +457,10 @@ void read_wedge(Section& root, Scene& s, Loader& L) {
   }
   {
     Section m = root.table("motion");
-    std::string kind = motion_name(s.motion.kind);
-    if (m.string("kind", kind)) {
-      if (kind == "constant_velocity")
-        s.motion.kind = MotionKind::ConstantVelocity;
-      else if (kind == "constant_acceleration")
-        s.motion.kind = MotionKind::ConstantAcceleration;
-      else if (kind == "free_fall")
-        s.motion.kind = MotionKind::FreeFall;
-      else
-        L.fail(m.key_name("kind"), "unknown motion " + quote(kind) +
-                                       "; expected one of constant_velocity, constant_acceleration, "
-                                       "free_fall");
-    }
+    m.choice("kind", s.motion.kind, "motion",
+             {{"constant_velocity", MotionKind::ConstantVelocity},
+              {"constant_acceleration", MotionKind::ConstantAcceleration},
+              {"free_fall", MotionKind::FreeFall}});
     m.number("velocity", s.motion.velocity, "a downward speed >= 0 in m/s", non_negative);
     m.number("acceleration", s.motion.acceleration, "a downward acceleration in m/s^2", any_finite);
     m.number("body_density", s.motion.body_density,
@@ -466,16 +476,8 @@ void read_wedge(Section& root, Scene& s, Loader& L) {
     t.integer("count", s.sensors.count, "an integer >= 1", [](int n) { return n >= 1; });
     t.number("offset", s.sensors.offset, "a distance from the face >= 0 in units of dx",
              non_negative);
-    std::string reading = sensor_reading_name(s.sensors.reading);
-    if (t.string("reading", reading)) {
-      if (reading == "shepard")
-        s.sensors.reading = SensorReading::Shepard;
-      else if (reading == "linear")
-        s.sensors.reading = SensorReading::Linear;
-      else
-        L.fail(t.key_name("reading"),
-               "unknown sensor reading " + quote(reading) + "; expected one of shepard, linear");
-    }
+    t.choice("reading", s.sensors.reading, "sensor reading",
+             {{"shepard", SensorReading::Shepard}, {"linear", SensorReading::Linear}});
   }
 }
 
@@ -789,7 +791,7 @@ Scene read_document(Value doc, const std::string& path, const std::vector<std::s
       case SceneKind::Wedge: read_tank_geometry(g, s); break;  // a wedge scene has a tank too
     }
   }
-  if (s.kind == SceneKind::Wedge) read_wedge(root, s, L);
+  if (s.kind == SceneKind::Wedge) read_wedge(root, s);
 
   read_physics(root, s);
   read_scheme(root, s, L);

@@ -1,14 +1,28 @@
 #pragma once
-// Test helpers: particle lattices, optionally perturbed, and a scheme to run single passes on them.
+// Test helpers: particle lattices, optionally perturbed, a scheme to run single passes on them, and
+// a still-water tank scene.
 #include <cstdint>
 #include <random>
+#include <string>
 
 #include "solver/cell_grid.hpp"
 #include "solver/neighbour_list.hpp"
 #include "solver/particles.hpp"
+#include "solver/scene.hpp"
 #include "solver/scheme.hpp"
 
 namespace slamsph::testing {
+
+// A tank 1 m wide with water 0.5 m deep, the defaults for everything else.
+inline Scene still_tank_scene(const std::string& name, double dx, double tank_height = 1.0) {
+  Scene s;
+  s.name = name;
+  s.dx = dx;
+  s.tank.width = 1.0;
+  s.tank.height = tank_height;
+  s.tank.water_depth = 0.5;
+  return s;
+}
 
 // n x n fluid particles at spacing dx over [0, n dx]^2, each moved by a uniform random offset of
 // at most `jitter * dx` per coordinate (fixed seed).

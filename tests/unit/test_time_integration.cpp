@@ -5,6 +5,7 @@
 
 #include "solver/scene.hpp"
 #include "solver/simulation.hpp"
+#include "lattice.hpp"
 
 using namespace slamsph;
 
@@ -54,12 +55,7 @@ TEST(TimeIntegration, LoneParticleFallsExactly) {
 
 TEST(TimeIntegration, UnstableStepIsDiagnosed) {
   // A still tank with an acoustic CFL of 5 must blow up, and be stopped with a named diagnosis.
-  Scene s;
-  s.name = "unstable";
-  s.dx = 0.05;
-  s.tank.width = 1.0;
-  s.tank.height = 1.0;
-  s.tank.water_depth = 0.5;
+  Scene s = slamsph::testing::still_tank_scene("unstable", 0.05);
   s.scheme.cfl = 5.0;
   Simulation sim(s);
   Health h;

@@ -7,6 +7,7 @@
 #include "solver/scene.hpp"
 #include "solver/simulation.hpp"
 #include "solver/wedge_geometry.hpp"
+#include "lattice.hpp"
 
 using namespace slamsph;
 
@@ -138,13 +139,7 @@ TEST(Wedge, BodyParticlesMoveRigidlyWithThePrescribedVelocity) {
 TEST(Wedge, TankScenesCarryNoBody) {
   // A scene without a solid allocates no body fields and runs no body pass: no body-frame
   // offsets, no Body, no solid particles, and the scheme's fields are those of the tank alone.
-  Scene s;
-  s.name = "tank";
-  s.dx = 0.05;
-  s.tank.width = 1.0;
-  s.tank.height = 1.0;
-  s.tank.water_depth = 0.5;
-  Simulation sim(s);
+  Simulation sim(slamsph::testing::still_tank_scene("tank", 0.05));
   EXPECT_EQ(sim.body(), nullptr);
   EXPECT_TRUE(sim.particles().body_x.empty());
   EXPECT_TRUE(sim.particles().body_y.empty());
@@ -342,16 +337,7 @@ struct LinearPressureTank {
   static constexpr double a = 2500.0, gx = 700.0, gy = -9810.0;
   Scene scene;
   Simulation sim;
-  static Scene make() {
-    Scene s;
-    s.name = "tank";
-    s.dx = 0.02;
-    s.tank.width = 1.0;
-    s.tank.height = 0.8;
-    s.tank.water_depth = 0.5;
-    return s;
-  }
-  LinearPressureTank() : scene(make()), sim(scene) {
+  LinearPressureTank() : scene(slamsph::testing::still_tank_scene("tank", 0.02, 0.8)), sim(scene) {
     Particles& P = sim.particles();
     for (std::size_t j = 0; j < P.size(); ++j) P.p[j] = a + gx * P.x[j] + gy * P.y[j];
   }
