@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -550,6 +551,43 @@ std::string sh_quote(const std::string& s) {
   return out;
 }
 
+// A logarithmic axis fitted to the data: gnuplot's autoscale widens it to whole decades (0.006 to
+// 0.01 m drawn over 0.001 to 0.1), which leaves most of the frame empty. The range is the data's
+// widened by 15 % each side; within two decades the 1-2-5 values in range (1, 2, 3, 4, 5, 6, 8
+// within one) are added as labelled tics, so a short axis still carries numbers.
+std::string fitted_log_axis(char axis, const PreparedFigure& p) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const PlotSeries& ps : p.series)
+    for (const Point& pt : ps.points) {
+      const double v = axis == 'x' ? pt.x : pt.y;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  if (!(lo > 0.0) || !std::isfinite(hi)) return {};
+  if (hi / lo < 1.5) {  // one value, or nearly: a factor 1.5 about their geometric mean
+    const double mid = std::sqrt(lo * hi);
+    lo = mid / 1.5;
+    hi = mid * 1.5;
+  } else {
+    lo /= 1.15;
+    hi *= 1.15;
+  }
+  // %g: with a range set, gnuplot's default format pads every decade to the smallest one's digits.
+  std::string s = fmt::format("set {}range [{:.6g}:{:.6g}]\nset format {} '%g'\n", axis, lo, hi, axis);
+  if (hi / lo <= 100.0) {
+    static const std::vector<double> within_decade = {1, 2, 3, 4, 5, 6, 8}, two_decades = {1, 2, 5};
+    const std::vector<double>& mantissas = hi / lo <= 10.0 ? within_decade : two_decades;
+    std::string tics;
+    for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= std::ceil(std::log10(hi)); ++e)
+      for (double m : mantissas) {
+        const double v = m * std::pow(10.0, e);
+        if (v >= lo && v <= hi) tics += fmt::format("{}'{:g}' {:g}", tics.empty() ? "" : ", ", v, v);
+      }
+    if (!tics.empty()) s += fmt::format("set {}tics add ({})\n", axis, tics);
+  }
+  return s;
+}
+
 std::string gnuplot_script(const Figure& f, const PreparedFigure& p, const fs::path& png) {
   std::string s;
   s += "set encoding utf8\n";
@@ -569,6 +607,8 @@ std::string gnuplot_script(const Figure& f, const PreparedFigure& p, const fs::p
   s += "set key above box\n";
   if (f.logx) s += "set logscale x\n";
   if (f.logy) s += "set logscale y\n";
+  if (f.logx) s += fitted_log_axis('x', p);
+  if (f.logy) s += fitted_log_axis('y', p);
   for (std::size_t i = 0; i < p.series.size(); ++i) {
     s += fmt::format("$d{} << EOD\n", i);
     for (const Point& pt : p.series[i].points) s += fmt::format("{} {}\n", pt.x, pt.y);
