@@ -7,7 +7,7 @@
 // reference search path (the curve checks are skipped with "reference not available", the rest
 // still judged).
 // Boost test suite `zhao_faltinsen_acceptance` (ctest verification.zhao_faltinsen_acceptance,
-// label "acceptance", disabled unless named): the sweep dx = 10, 8, 6 mm judged against the
+// label "acceptance", disabled unless named): the sweep dx = 10, 8, 6, 4 mm judged against the
 // "acceptance.*" metrics; it writes zhao_faltinsen.results.toml for `slamsph report
 // zhao_faltinsen`.
 //
@@ -315,12 +315,12 @@ BOOST_AUTO_TEST_CASE(missing_reference_skips_only_the_curve_checks) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
-// ---- the acceptance sweep (dx = 10, 8, 6 mm): label "acceptance", run only when named ---------
+// ---- the acceptance sweep (dx = 10, 8, 6, 4 mm): label "acceptance", run only when named ------
 
 BOOST_AUTO_TEST_SUITE(zhao_faltinsen_acceptance, *utf::disabled())
 
 BOOST_AUTO_TEST_CASE(sweep) {
-  SuiteResults r = run_zhao_faltinsen_suite(options_for("acceptance", {0.010, 0.008, 0.006}));
+  SuiteResults r = run_zhao_faltinsen_suite(options_for("acceptance", {0.010, 0.008, 0.006, 0.004}));
   if (std::getenv("SLAMSPH_ZF_DEADRISES") || std::getenv("SLAMSPH_ZF_RESOLUTIONS")) {
     // A narrowed sweep judges only what it ran: the metrics of the cases and resolutions left out
     // are dropped (and said so), not failed.

@@ -47,7 +47,7 @@ struct ZhaoFaltinsenOptions {
   // "coarse" (the default ctest, 20 mm) or "acceptance" (the sweep): the first part of every
   // metric name, so one metrics file holds both variants' tolerances.
   std::string variant = "acceptance";
-  std::vector<double> resolutions = {0.010, 0.008, 0.006};  // dx [m], any order
+  std::vector<double> resolutions = {0.010, 0.008, 0.006, 0.004};  // dx [m], any order
   std::vector<double> deadrises = {30.0, 20.0, 35.6};       // a subset of zhao_faltinsen_cases()
   std::filesystem::path cases_dir;     // empty: verification_cases_dir() / "zhao_faltinsen"
   std::filesystem::path metrics_file;  // empty: cases_dir / "metrics.toml"
