@@ -44,7 +44,7 @@ set_tests_properties(verification.free_fall_acceptance PROPERTIES LABELS accepta
 
 # Zhao & Faltinsen wedge benchmark (test_zhao_faltinsen.cpp). verification.zhao_faltinsen above is
 # the coarse variant (three dx = 20 mm runs: about 1 minute on 2 free cores, longer on a shared
-# machine). The acceptance sweep (dx = 10, 8, 6, 4 mm for 30, 20 and 35.6 deg: about 75 minutes on
+# machine). The acceptance sweep (dx = 10, 8, 6, 4 mm for 30, 20 and 35.6 deg: about 70 minutes on
 # 2 free cores) is its own Boost suite, disabled unless named, registered here with the label
 # "acceptance" only, so that `ctest -LE acceptance` leaves it out.
 set_tests_properties(verification.zhao_faltinsen PROPERTIES TIMEOUT 900
