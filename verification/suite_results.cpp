@@ -553,8 +553,9 @@ std::string sh_quote(const std::string& s) {
 
 // A logarithmic axis fitted to the data: gnuplot's autoscale widens it to whole decades (0.006 to
 // 0.01 m drawn over 0.001 to 0.1), which leaves most of the frame empty. The range is the data's
-// widened by 15 % each side; within two decades the 1-2-5 values in range (1, 2, 3, 4, 5, 6, 8
-// within one) are added as labelled tics, so a short axis still carries numbers.
+// widened by 15 % each side. Within two decades labelled tics are added at round values, from the
+// sparsest set that puts at least three in range (1-2-5, then 1-2-3-4-5-6-8, then halves as well),
+// so a short axis still carries numbers.
 std::string fitted_log_axis(char axis, const PreparedFigure& p) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const PlotSeries& ps : p.series)
@@ -574,17 +575,22 @@ std::string fitted_log_axis(char axis, const PreparedFigure& p) {
   }
   // %g: with a range set, gnuplot's default format pads every decade to the smallest one's digits.
   std::string s = fmt::format("set {}range [{:.6g}:{:.6g}]\nset format {} '%g'\n", axis, lo, hi, axis);
-  if (hi / lo <= 100.0) {
-    static const std::vector<double> within_decade = {1, 2, 3, 4, 5, 6, 8}, two_decades = {1, 2, 5};
-    const std::vector<double>& mantissas = hi / lo <= 10.0 ? within_decade : two_decades;
-    std::string tics;
+  if (hi / lo > 100.0) return s;
+  static const std::vector<std::vector<double>> mantissa_sets = {
+      {1, 2, 5}, {1, 2, 3, 4, 5, 6, 8}, {1, 1.5, 2, 2.5, 3, 4, 5, 6, 7, 8, 9}};
+  std::vector<double> tics;
+  for (const std::vector<double>& mantissas : mantissa_sets) {
+    tics.clear();
     for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= std::ceil(std::log10(hi)); ++e)
       for (double m : mantissas) {
         const double v = m * std::pow(10.0, e);
-        if (v >= lo && v <= hi) tics += fmt::format("{}'{:g}' {:g}", tics.empty() ? "" : ", ", v, v);
+        if (v >= lo && v <= hi) tics.push_back(v);
       }
-    if (!tics.empty()) s += fmt::format("set {}tics add ({})\n", axis, tics);
+    if (tics.size() >= 3) break;
   }
+  std::string list;
+  for (double v : tics) list += fmt::format("{}'{:g}' {:g}", list.empty() ? "" : ", ", v, v);
+  if (!list.empty()) s += fmt::format("set {}tics add ({})\n", axis, list);
   return s;
 }
 
