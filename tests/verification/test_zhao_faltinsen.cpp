@@ -320,7 +320,9 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(zhao_faltinsen_acceptance, *utf::disabled())
 
 BOOST_AUTO_TEST_CASE(sweep) {
-  SuiteResults r = run_zhao_faltinsen_suite(options_for("acceptance", {0.010, 0.008, 0.006, 0.004}));
+  // The sweep's spacings are the suite's default (zhao_faltinsen_suite.hpp), stated once.
+  SuiteResults r =
+      run_zhao_faltinsen_suite(options_for("acceptance", ZhaoFaltinsenOptions{}.resolutions));
   if (std::getenv("SLAMSPH_ZF_DEADRISES") || std::getenv("SLAMSPH_ZF_RESOLUTIONS")) {
     // A narrowed sweep judges only what it ran: the metrics of the cases and resolutions left out
     // are dropped (and said so), not failed.
