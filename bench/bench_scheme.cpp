@@ -43,6 +43,8 @@ void set_pair_counters(benchmark::State& state, const Simulation& sim, int threa
                                               benchmark::Counter::kInvert);
 }
 
+// Continuity and momentum with the gradient correction (3.38) computed in the same pass, as a step
+// runs them; BM_GradientCorrection is the correction alone (tests and the convergence suite).
 void BM_ForcePass(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   omp_set_num_threads(threads);

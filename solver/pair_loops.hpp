@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include "solver/neighbour_list.hpp"
@@ -22,7 +23,16 @@ namespace slamsph {
 struct KernelPair {
   std::uint32_t i, j;
   double rx, ry, r, w;
+  double inv_r3;  // 1 / r^3 inside the support, 0 for the self pair and beyond (kUsesInvR3 terms)
 };
+
+// A kernel-sum term that declares `static constexpr bool kUsesInvR3 = true` reads
+// KernelPair::inv_r3, which the pass then computes in its vectorised geometry loop (a scalar
+// division per pair inside the term cost a sixth of the pass).
+template <class T, class = void>
+struct uses_inv_r3 : std::false_type {};
+template <class T>
+struct uses_inv_r3<T, std::void_t<decltype(T::kUsesInvR3)>> : std::bool_constant<T::kUsesInvR3> {};
 
 // r_ij, 1 / |r_ij|^2, the (possibly corrected) kernel gradient grad_i W_ij and the plain one.
 struct GradientPair {
@@ -39,7 +49,7 @@ enum class Visit { All, FluidOnly };
 // clamps and selects of the kernels become vector blends, not the mispredicted branches they
 // are in scalar code); then the terms accumulate over the buffers.
 struct PairBuffers {
-  std::vector<double> rx, ry, r, w;
+  std::vector<double> rx, ry, r, w, inv_r3;
   void reserve(std::size_t m) {
     if (rx.size() < m) {
       const std::size_t n = 2 * m;
@@ -47,6 +57,7 @@ struct PairBuffers {
       ry.resize(n);
       r.resize(n);
       w.resize(n);
+      inv_r3.resize(n);
     }
   }
 };
@@ -74,6 +85,7 @@ void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles&
     double* __restrict bry = b.ry.data();
     double* __restrict br = b.r.data();
     double* __restrict bw = b.w.data();
+    double* __restrict bi3 = b.inv_r3.data();
     const double xi = x[i], yi = y[i];
     const Kernel kernel_local = kernel;  // a local copy cannot alias the buffers
     // The gather of neighbour positions stays scalar (vector gathers are slow on this hardware,
@@ -88,11 +100,19 @@ void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles&
       br[k] = r;
       bw[k] = kernel_local.W(r);
     }
+    if constexpr ((uses_inv_r3<Terms>::value || ...)) {
+      for (std::size_t k = 0; k < m; ++k) {
+        const double r = br[k];
+        const bool inside = r > 0.0 && bw[k] > 0.0;
+        bi3[k] = inside ? 1.0 / (inside ? r * r * r : 1.0) : 0.0;
+      }
+    }
     std::tuple<Terms...> terms{Terms(P, i, params)...};
-    const KernelPair self{i, i, 0.0, 0.0, 0.0, w0};
+    const KernelPair self{i, i, 0.0, 0.0, 0.0, w0, 0.0};
     std::apply([&](auto&... t) { (t.pair(P, self), ...); }, terms);
     for (std::size_t k = 0; k < m; ++k) {
-      const KernelPair q{i, nb[k], brx[k], bry[k], br[k], bw[k]};
+      const KernelPair q{i, nb[k], brx[k], bry[k], br[k], bw[k],
+                         (uses_inv_r3<Terms>::value || ...) ? bi3[k] : 0.0};
       std::apply([&](auto&... t) { (t.pair(P, q), ...); }, terms);
     }
     std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
@@ -100,15 +120,23 @@ void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles&
 }
 
 // Gradient pass; with Corrected the gradient is L_i grad_i W_ij (3.37). FluidTerms run for fluid
-// particles; WallTerms (a std::tuple of term types) for the others.
-template <bool Corrected, class Kernel, class Params, class FluidTerms, class WallTerms>
+// particles; WallTerms (a std::tuple of term types) for the others. With a CorrectionTerm (the
+// term of (3.38)) each particle first sums its own L_i over the same buffers and stores it, then
+// applies it: the rates need only L_i, never a neighbour's, so the correction and the rates share
+// one gather and one kernel evaluation per pair (the sums are those of a separate plain pass, in
+// the same order). Without one, L_i is read from the particles.
+template <bool Corrected, class Kernel, class Params, class FluidTerms, class WallTerms,
+          class CorrectionTerm = void>
 struct GradientPass;
 
-template <bool Corrected, class Kernel, class Params, class... FT, class... WT>
-struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT...>> {
+template <bool Corrected, class Kernel, class Params, class... FT, class... WT, class CorrectionTerm>
+struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT...>,
+                    CorrectionTerm> {
+  static constexpr bool kComputesL = Corrected && !std::is_void_v<CorrectionTerm>;
+
   template <class... T>
-  static inline void sum(const Kernel& kernel, const NeighbourList& list, const Particles& P,
-                         std::uint32_t i, std::tuple<T...>& terms) {
+  static inline void sum(const Kernel& kernel, const NeighbourList& list, Particles& P,
+                         std::uint32_t i, const Params& params, std::tuple<T...>& terms) {
     const double* __restrict x = P.x.data();
     const double* __restrict y = P.y.data();
     const std::uint32_t* __restrict nb = list.begin(i);
@@ -133,6 +161,14 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
       const double r = std::sqrt(r2), inv_r = 1.0 / (apart ? r : 1.0);
       bf[k] = apart ? kernel_local.F(r, inv_r) : 0.0;
       binv[k] = apart ? inv_r * inv_r : 0.0;
+    }
+    if constexpr (kComputesL) {
+      CorrectionTerm c(P, i, params);
+      for (std::size_t k = 0; k < m; ++k) {
+        const double wx = bf[k] * brx[k], wy = bf[k] * bry[k];
+        c.pair(P, GradientPair{i, nb[k], brx[k], bry[k], binv[k], wx, wy, wx, wy});
+      }
+      c.store(P, i);
     }
     double l00 = 1.0, l01 = 0.0, l10 = 0.0, l11 = 1.0;
     if constexpr (Corrected) {
@@ -162,11 +198,11 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
       const auto i = static_cast<std::uint32_t>(ii);
       if (P.phase[i] == static_cast<std::uint8_t>(Phase::Fluid)) {
         std::tuple<FT...> terms{FT(P, i, params)...};
-        sum(kernel, list, P, i, terms);
+        sum(kernel, list, P, i, params, terms);
         std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
       } else {
         std::tuple<WT...> terms{WT(P, i, params)...};
-        sum(kernel, list, P, i, terms);
+        sum(kernel, list, P, i, params, terms);
         std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
       }
     }

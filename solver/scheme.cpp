@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <tuple>
+#include <type_traits>
 
 #include "solver/pair_loops.hpp"
 #include "solver/terms/continuity.hpp"
@@ -65,9 +66,12 @@ void correction_variant(const Scheme& scheme, Particles& P, const NeighbourList&
 template <class K, bool Corrected, bool Viscous, bool CorrectedPressure, bool Penalty>
 void forces_variant(const Scheme& scheme, Particles& P, const NeighbourList& list) {
   // Walls are fixed: only their density evolves (3.34); their velocity stays zero (no slip).
+  // With the correction on, the pass computes L_i (3.38) itself (GradientPass).
+  using CorrectionTerm = std::conditional_t<Corrected, GradientCorrection, void>;
   GradientPass<Corrected, K, SchemeParams,
                std::tuple<Continuity, Momentum<Viscous, CorrectedPressure, Penalty>>,
-               std::tuple<Continuity>>::run(K(scheme.config().h), list, P, scheme.config().params);
+               std::tuple<Continuity>, CorrectionTerm>::run(K(scheme.config().h), list, P,
+                                                            scheme.config().params);
 }
 
 // The compiled force variants of one kernel: correction (none, continuity only, continuity and
@@ -175,8 +179,7 @@ EvaluationSummary Scheme::evaluate(Particles& P, const NeighbourList& list, bool
       viscous_penalty_viscosity(kernel, list, P, config_.fluid_viscosity, config_.solid_viscosity);
       return 0;
     });
-  gradient_correction(P, list);
-  forces(P, list);
+  forces(P, list);  // with the gradient correction (3.38) in the same pass
   return summary;
 }
 

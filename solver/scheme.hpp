@@ -50,7 +50,8 @@ class Scheme {
 
   // One evaluation of the right-hand side at the particles' current state: number density and
   // kernel sums, the density filter (when `filter_now`, replacing rho in place), free-surface
-  // detection, pressure (3.33), gradient correction, then continuity and momentum rates.
+  // detection, pressure (3.33), then gradient correction, continuity and momentum rates in one
+  // pass (forces()).
   // `boundary` is what the wall pressure extrapolation needs (gravity is the scheme's own).
   EvaluationSummary evaluate(Particles& P, const NeighbourList& list, bool filter_now,
                              double body_ax = 0.0, double body_ay = 0.0) const;
@@ -60,8 +61,11 @@ class Scheme {
   void pressure(Particles& P) const;  // p and p / psi^2 from rho and psi
   // Wall and body pressure from the fluid (when configured), after pressure().
   void wall_pressure(Particles& P, const NeighbourList& list, double body_ax, double body_ay) const;
+  // L_i of (3.38) alone: the same matrices that forces() computes and stores on its way.
   void gradient_correction(Particles& P, const NeighbourList& list) const;
-  void forces(Particles& P, const NeighbourList& list) const;  // (3.34) and (3.35)
+  // (3.34) and (3.35), with L_i (3.38) computed and stored in the same pass when the correction is
+  // on.
+  void forces(Particles& P, const NeighbourList& list) const;
   // The force per unit depth that the fluid exerts on the solid particles: minus the sum over
   // fluid particles i of the pair forces m_i a_ij from their solid neighbours j in (3.35), with
   // m_i = rho_i / psi_i, so that it is equal and opposite to what the fluid feels by construction.

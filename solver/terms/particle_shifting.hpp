@@ -18,14 +18,15 @@ struct ParticleShifting {
   std::uint32_t n = 0;
   ParticleShifting(const Particles&, std::uint32_t, const SchemeParams& s)
       : coefficient(s.shifting_coefficient) {}
+  static constexpr bool kUsesInvR3 = true;
   void pair(const Particles&, const KernelPair& q) {
-    // Self and coincident particles have no direction; list entries beyond the support add none.
-    if (q.r == 0.0 || q.w == 0.0) return;
-    const double inv_r3 = 1.0 / (q.r * q.r * q.r);
-    sx += q.rx * inv_r3;
-    sy += q.ry * inv_r3;
-    r_sum += q.r;
-    ++n;
+    // Self and coincident particles have no direction and list entries beyond the support add
+    // none: inv_r3 is zero for them, and they are not counted in r0.
+    const bool inside = q.inv_r3 > 0.0;
+    sx += q.rx * q.inv_r3;
+    sy += q.ry * q.inv_r3;
+    r_sum += inside ? q.r : 0.0;
+    n += inside ? 1u : 0u;
   }
   void store(Particles& P, std::uint32_t i) const {
     if (P.phase[i] != static_cast<std::uint8_t>(Phase::Fluid) || n == 0) {

@@ -321,6 +321,38 @@ TEST(WallPressure, ParticlesWithoutFluidTakeZeroAndTheBodyItsAcceleration) {
   EXPECT_GT(checked, n);
 }
 
+TEST(GradientCorrection, ForcePassComputesTheSameMatricesAsTheirOwnPass) {
+  // forces() sums L_i (3.38) over the buffers of its own pair loop: the same terms in the same
+  // order as the correction pass, so the matrices agree to the last bit, for the fluid and for
+  // the walls (whose continuity (3.34) takes their own L).
+  const int n = 24, wall_rows = 4;
+  const double dx = 0.01;
+  Particles P = tank_bottom(n, dx, wall_rows, 0.25);
+  const Scheme scheme(quintic_config(dx), kEos);
+  P.allocate_scratch(scheme.fields());
+  const NeighbourList list = sorted_neighbour_list(P, lattice_box(n, dx), scheme);
+  for (std::size_t i = 0; i < P.size(); ++i) P.rho[i] = 1000.0 + 0.5 * std::sin(37.0 * P.x[i]);
+  scheme.kernel_sums(P, list, false);
+  scheme.pressure(P);
+  scheme.wall_pressure(P, list, 0.0, 0.0);
+  scheme.gradient_correction(P, list);
+  const std::vector<double> l00 = P.L00, l01 = P.L01, l10 = P.L10, l11 = P.L11;
+  for (double* v : {P.L00.data(), P.L01.data(), P.L10.data(), P.L11.data()})
+    std::fill(v, v + P.size(), -7.0);
+  scheme.forces(P, list);
+  int corrected = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    SCOPED_TRACE(::testing::Message() << "particle " << i);
+    EXPECT_EQ(P.L00[i], l00[i]);
+    EXPECT_EQ(P.L01[i], l01[i]);
+    EXPECT_EQ(P.L10[i], l10[i]);
+    EXPECT_EQ(P.L11[i], l11[i]);
+    corrected += P.L00[i] != 1.0;
+  }
+  // Not only the guarded L = I: the interior and the wet wall rows are corrected.
+  EXPECT_GT(corrected, n * (n - 2 * wall_rows));
+}
+
 TEST(Momentum, PlainPressureGradientConservesMomentumAndTheCorrectedOneDoesNot) {
   // With grad W_ij antisymmetric the pressure pair forces m_i a_ij cancel pairwise, so
   // sum_i m_i a_i = 0 (m_i = rho_i / psi_i, gravity and viscosity off) to round-off; with
