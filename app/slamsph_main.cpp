@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <iomanip>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -40,6 +41,15 @@ int run_command(const std::string& case_file, const std::vector<std::string>& se
               << " s wall on " << r.threads << " threads, " << r.particle_steps_per_second / 1e6
               << " M particle-steps/s\n";
     if (!r.completed) std::cerr << "slamsph: run stopped: " << r.diagnosis << "\n";
+    const double margin = slamsph::sound_speed_margin(r);
+    if (!quiet && margin < slamsph::kSoundSpeedOverFlowSpeed)
+      std::cerr << "slamsph: note: c0 = " << r.sound_speed << " m/s is " << std::setprecision(2)
+                << margin << " times the fastest fluid particle (" << std::setprecision(3)
+                << r.largest_fluid_speed << " m/s); the thesis asks for "
+                << slamsph::kSoundSpeedOverFlowSpeed
+                << " times (after (3.33)) to keep the density within about 1 %; the largest "
+                   "density deviation was "
+                << std::setprecision(2) << 100.0 * r.largest_density_deviation << " %\n";
     std::cout << "run file: " << r.run_file << "\n"
               << "paraview: " << r.xdmf_file << "\n";
     return r.completed ? 0 : 1;

@@ -2,11 +2,13 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 #include <ostream>
 #include <sstream>
 #include <vector>
@@ -63,6 +65,11 @@ void snapshot(RunFile& file, Simulation& sim) {
 }
 
 }  // namespace
+
+double sound_speed_margin(const RunResult& r) {
+  return r.largest_fluid_speed > 0.0 ? r.sound_speed / r.largest_fluid_speed
+                                     : std::numeric_limits<double>::infinity();
+}
 
 RunResult run_scene(const Scene& scene, const RunOptions& options) {
   RunResult result;
@@ -141,6 +148,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
     row[3] = d.fluid_mass;
     row[4] = d.max_density_deviation;
     row[5] = d.max_speed;
+    result.largest_fluid_speed = std::max(result.largest_fluid_speed, d.max_speed);
+    result.largest_density_deviation =
+        std::max(result.largest_density_deviation, d.max_density_deviation);
     row[6] = static_cast<double>(d.free_surface_particles);
     for (std::size_t k = 0; k < scene.probes.size(); ++k)
       row[7 + k] = sim.probe_pressure(scene.probes[k].x, scene.probes[k].y);
@@ -208,6 +218,10 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   file.set_attribute("simulated_time_s", result.simulated_time);
   file.set_attribute("particle_steps_per_second", result.particle_steps_per_second);
   file.set_attribute("failure", result.failure);
+  result.sound_speed = scene.sound_speed();
+  file.set_attribute("largest_fluid_speed", result.largest_fluid_speed);
+  file.set_attribute("largest_density_deviation", result.largest_density_deviation);
+  file.set_attribute("sound_speed_over_largest_speed", sound_speed_margin(result));
   file.set_status(result.completed ? "completed" : "failed", result.diagnosis);
   return result;
 }
