@@ -27,8 +27,8 @@ struct KernelPair {
 };
 
 // A kernel-sum term that declares `static constexpr bool kUsesInvR3 = true` reads
-// KernelPair::inv_r3, which the pass then computes in its vectorised geometry loop (a scalar
-// division per pair inside the term cost a sixth of the pass).
+// KernelPair::inv_r3, which the pass then computes in its vectorised geometry loop: one vector
+// division per few pairs instead of a scalar division and a branch per pair inside the term.
 template <class T, class = void>
 struct uses_inv_r3 : std::false_type {};
 template <class T>
