@@ -282,6 +282,7 @@ struct RunMeasure {
   bool completed = false, reused = false;
   std::string failure, diagnosis;
   double wall = 0.0, threads = 0.0, particles = 0.0, steps = 0.0;
+  double largest_speed = 0.0;  // the fastest fluid particle of the recorded series
   std::string code_version;
 
   CpProfile pooled;  // Cp(zeta) over the pooling window
@@ -675,6 +676,8 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
       m.particles = RunFileReader::double_attribute(m.run_file, "particles");
       m.steps = RunFileReader::double_attribute(m.run_file, "steps");
       m.code_version = RunFileReader::string_attribute(m.run_file, "code_version");
+      for (double u : RunFileReader::series(m.run_file, "max_speed"))
+        m.largest_speed = std::max(m.largest_speed, u);
       if (m.completed) {
         try {
           measure_run(cr, m);
@@ -929,6 +932,7 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
                        "face contact weight",
                        "collapse",
                        "spike Cp (t)",
+                       "c0 / fastest fluid particle (thesis: at least 10)",
                        "other reading: Cp_max (zeta), rel L2, lower face vs MLM",
                        "reused"};
   Figure conv;
@@ -985,6 +989,7 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
                                  g3(m.contact),
                                  g3(m.collapse),
                                  fmt::format("{} ({} s)", g3(m.spike_cp), g3(m.spike_t)),
+                                 m.largest_speed > 0.0 ? g3(cr.c0 / m.largest_speed) : "-",
                                  m.pooled_other
                                      ? fmt::format("{}: {} ({}), {}, {}", m.other_name,
                                                    g4(m.peak_other.cp), g3(m.peak_other.zeta),
@@ -1186,6 +1191,13 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
             g3(m.peak_spread.max), g3(m.peak_spread.std_error),
             100.0 * m.peak_spread.std_error / *cr.table_cp,
             std::fabs(m.peak.cp - *cr.table_cp) / m.peak_spread.std_error);
+      if (m.largest_speed > 0.0 && cr.c0 / m.largest_speed < kSoundSpeedOverFlowSpeed)
+        text += fmt::format(
+            " Speed of sound: c0 = {} m/s is {} times the fastest fluid particle ({} m/s, in the "
+            "jet); the thesis asks for at least {} (after (3.33)). What meeting it does (with "
+            "deeper water as well) is in the case README, verification/cases/zhao_faltinsen.",
+            g3(cr.c0), g3(cr.c0 / m.largest_speed), g3(m.largest_speed),
+            kSoundSpeedOverFlowSpeed);
       if (has("cp_max") || has("zeta_max") || has("cp_l2_rel")) {
         const double t_mid = 0.5 * (kPoolStart + kPoolEnd) * cr.T;
         const double h = 1.33 * m.dx;
