@@ -74,6 +74,7 @@ void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles&
   const double* __restrict x = P.x.data();
   const double* __restrict y = P.y.data();
   const double w0 = kernel.W(0.0);
+  constexpr bool kInvR3 = (uses_inv_r3<Terms>::value || ...);
 #pragma omp parallel for schedule(static)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::uint32_t>(ii);
@@ -100,7 +101,7 @@ void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles&
       br[k] = r;
       bw[k] = kernel_local.W(r);
     }
-    if constexpr ((uses_inv_r3<Terms>::value || ...)) {
+    if constexpr (kInvR3) {
       for (std::size_t k = 0; k < m; ++k) {
         const double r = br[k];
         const bool inside = r > 0.0 && bw[k] > 0.0;
@@ -111,8 +112,7 @@ void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles&
     const KernelPair self{i, i, 0.0, 0.0, 0.0, w0, 0.0};
     std::apply([&](auto&... t) { (t.pair(P, self), ...); }, terms);
     for (std::size_t k = 0; k < m; ++k) {
-      const KernelPair q{i, nb[k], brx[k], bry[k], br[k], bw[k],
-                         (uses_inv_r3<Terms>::value || ...) ? bi3[k] : 0.0};
+      const KernelPair q{i, nb[k], brx[k], bry[k], br[k], bw[k], kInvR3 ? bi3[k] : 0.0};
       std::apply([&](auto&... t) { (t.pair(P, q), ...); }, terms);
     }
     std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);

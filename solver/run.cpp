@@ -66,9 +66,9 @@ void snapshot(RunFile& file, Simulation& sim) {
 
 }  // namespace
 
-double sound_speed_margin(const RunResult& r) {
-  return r.largest_fluid_speed > 0.0 ? r.sound_speed / r.largest_fluid_speed
-                                     : std::numeric_limits<double>::infinity();
+double sound_speed_margin(double sound_speed, double largest_fluid_speed) {
+  return largest_fluid_speed > 0.0 ? sound_speed / largest_fluid_speed
+                                   : std::numeric_limits<double>::infinity();
 }
 
 RunResult run_scene(const Scene& scene, const RunOptions& options) {

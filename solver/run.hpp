@@ -25,8 +25,8 @@ struct RunResult {
   std::size_t particles = 0;
   int threads = 1;
   double particle_steps_per_second = 0.0;
+  double sound_speed = 0.0;  // c0 of the scene
   // Over the recorded series rows: the fastest fluid particle and the largest |rho / rho0 - 1|.
-  double sound_speed = 0.0;
   double largest_fluid_speed = 0.0;
   double largest_density_deviation = 0.0;
 };
@@ -34,8 +34,11 @@ struct RunResult {
 // The thesis's rule for the speed of sound (after (3.33)): c0 at least ten times the largest
 // flow speed keeps density variations within about 1 %.
 inline constexpr double kSoundSpeedOverFlowSpeed = 10.0;
-// c0 over the fastest fluid particle of the run (infinite if nothing moved).
-double sound_speed_margin(const RunResult& r);
+// c0 over the fastest fluid particle (infinite if nothing moved).
+double sound_speed_margin(double sound_speed, double largest_fluid_speed);
+inline double sound_speed_margin(const RunResult& r) {
+  return sound_speed_margin(r.sound_speed, r.largest_fluid_speed);
+}
 
 // Throws RunFileError when the run file cannot be written; every other problem of the run ends it
 // with completed = false and the run file marked "failed".

@@ -989,7 +989,9 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
                                  g3(m.contact),
                                  g3(m.collapse),
                                  fmt::format("{} ({} s)", g3(m.spike_cp), g3(m.spike_t)),
-                                 m.largest_speed > 0.0 ? g3(cr.c0 / m.largest_speed) : "-",
+                                 m.largest_speed > 0.0
+                                     ? g3(sound_speed_margin(cr.c0, m.largest_speed))
+                                     : "-",
                                  m.pooled_other
                                      ? fmt::format("{}: {} ({}), {}, {}", m.other_name,
                                                    g4(m.peak_other.cp), g3(m.peak_other.zeta),
@@ -1191,12 +1193,12 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
             g3(m.peak_spread.max), g3(m.peak_spread.std_error),
             100.0 * m.peak_spread.std_error / *cr.table_cp,
             std::fabs(m.peak.cp - *cr.table_cp) / m.peak_spread.std_error);
-      if (m.largest_speed > 0.0 && cr.c0 / m.largest_speed < kSoundSpeedOverFlowSpeed)
+      if (sound_speed_margin(cr.c0, m.largest_speed) < kSoundSpeedOverFlowSpeed)
         text += fmt::format(
             " Speed of sound: c0 = {} m/s is {} times the fastest fluid particle ({} m/s, in the "
             "jet); the thesis asks for at least {} (after (3.33)). What meeting it does (with "
             "deeper water as well) is in the case README, verification/cases/zhao_faltinsen.",
-            g3(cr.c0), g3(cr.c0 / m.largest_speed), g3(m.largest_speed),
+            g3(cr.c0), g3(sound_speed_margin(cr.c0, m.largest_speed)), g3(m.largest_speed),
             kSoundSpeedOverFlowSpeed);
       if (has("cp_max") || has("zeta_max") || has("cp_l2_rel")) {
         const double t_mid = 0.5 * (kPoolStart + kPoolEnd) * cr.T;
