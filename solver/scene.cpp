@@ -541,6 +541,8 @@ void read_scheme(Section& root, Scene& s, Loader& L) {
            [](double x) { return x >= 0.0 && x <= 1.0; });
   t.boolean("shifting", o.shifting);
   t.number("shifting_coefficient", o.shifting_coefficient, "a number >= 0", non_negative);
+  t.number("density_diffusion", o.density_diffusion, "a number in [0, 1] (0 = off)",
+           [](double x) { return x >= 0.0 && x <= 1.0; });
   t.boolean("viscosity", o.viscosity);
   t.boolean("viscous_penalty", o.viscous_penalty);
   t.number("solid_viscosity", o.solid_viscosity, "a positive kinematic viscosity in m^2/s", positive);
@@ -911,6 +913,9 @@ std::string Scene::resolved_options() const {
   num("free_surface_epsilon", scheme.free_surface_epsilon);
   flag("shifting", scheme.shifting);
   num("shifting_coefficient", scheme.shifting_coefficient);
+  // Written only when on, so that the resolved options of runs without it stay those of the
+  // run files made before it existed (the suites reuse a run whose options are equal).
+  if (scheme.density_diffusion > 0.0) num("density_diffusion", scheme.density_diffusion);
   flag("viscosity", scheme.viscosity);
   flag("viscous_penalty", scheme.viscous_penalty);
   num("solid_viscosity", scheme.solid_viscosity);

@@ -126,6 +126,9 @@ struct SchemeOptions {
   // tank at dx = 20 mm over 1 s (filter every 30 steps): C = 1 gives 0.34 J/m of kinetic energy
   // and +8.7 % in sum rho V; C = 0.1 0.029 J/m and +0.29 %; C = 0.01 0.026 J/m and +0.07 %.
   double shifting_coefficient = 0.01;
+  // delta of the density diffusion of Molteni & Colagrossi (2009) (solver/terms/
+  // density_diffusion.hpp); not in the thesis, 0 = off. The usual value is 0.1.
+  double density_diffusion = 0.0;
   bool viscosity = true;                 // viscous term of (3.35) with (3.36)
   // Viscous penalty (4.1-4.3), in scenes with a solid only: the fluid's viscosity rises towards
   // the body by the weighted harmonic mean with solid_viscosity. The thesis gives no value for

@@ -7,6 +7,7 @@
 
 #include "solver/pair_loops.hpp"
 #include "solver/terms/continuity.hpp"
+#include "solver/terms/density_diffusion.hpp"
 #include "solver/terms/density_filter.hpp"
 #include "solver/terms/free_surface.hpp"
 #include "solver/terms/gradient_correction.hpp"
@@ -63,31 +64,42 @@ void correction_variant(const Scheme& scheme, Particles& P, const NeighbourList&
                                                     scheme.config().params);
 }
 
-template <class K, bool Corrected, bool Viscous, bool CorrectedPressure, bool Penalty>
+template <class K, bool Corrected, bool Viscous, bool CorrectedPressure, bool Penalty,
+          bool Diffusion>
 void forces_variant(const Scheme& scheme, Particles& P, const NeighbourList& list) {
   // Walls are fixed: only their density evolves (3.34); their velocity stays zero (no slip).
   // With the correction on, the pass computes L_i (3.38) itself (GradientPass).
   using CorrectionTerm = std::conditional_t<Corrected, GradientCorrection, void>;
-  GradientPass<Corrected, K, SchemeParams,
-               std::tuple<Continuity, Momentum<Viscous, CorrectedPressure, Penalty>>,
-               std::tuple<Continuity>, CorrectionTerm>::run(K(scheme.config().h), list, P,
-                                                            scheme.config().params);
+  using MomentumTerm = Momentum<Viscous, CorrectedPressure, Penalty>;
+  using FluidTerms = std::conditional_t<Diffusion,
+                                        std::tuple<Continuity, DensityDiffusion, MomentumTerm>,
+                                        std::tuple<Continuity, MomentumTerm>>;
+  GradientPass<Corrected, K, SchemeParams, FluidTerms, std::tuple<Continuity>,
+               CorrectionTerm>::run(K(scheme.config().h), list, P, scheme.config().params);
 }
 
 // The compiled force variants of one kernel: correction (none, continuity only, continuity and
-// pressure) x viscosity (none, uniform, viscous penalty).
-template <class K, bool Corrected, bool CorrectedPressure>
+// pressure) x density diffusion (off, on) x viscosity (none, uniform, viscous penalty).
+template <class K, bool Corrected, bool CorrectedPressure, bool Diffusion>
 Scheme::PassFn pick_viscosity(const SchemeConfig& c) {
-  if (c.viscous_penalty) return &forces_variant<K, Corrected, true, CorrectedPressure, true>;
-  if (c.viscosity) return &forces_variant<K, Corrected, true, CorrectedPressure, false>;
-  return &forces_variant<K, Corrected, false, CorrectedPressure, false>;
+  if (c.viscous_penalty)
+    return &forces_variant<K, Corrected, true, CorrectedPressure, true, Diffusion>;
+  if (c.viscosity) return &forces_variant<K, Corrected, true, CorrectedPressure, false, Diffusion>;
+  return &forces_variant<K, Corrected, false, CorrectedPressure, false, Diffusion>;
+}
+
+template <class K, bool Corrected, bool CorrectedPressure>
+Scheme::PassFn pick_diffusion(const SchemeConfig& c) {
+  if (c.params.density_diffusion > 0.0)
+    return pick_viscosity<K, Corrected, CorrectedPressure, true>(c);
+  return pick_viscosity<K, Corrected, CorrectedPressure, false>(c);
 }
 
 template <class K>
 Scheme::PassFn pick_forces(const SchemeConfig& c) {
-  if (!c.gradient_correction) return pick_viscosity<K, false, false>(c);
-  if (c.correct_pressure_gradient) return pick_viscosity<K, true, true>(c);
-  return pick_viscosity<K, true, false>(c);
+  if (!c.gradient_correction) return pick_diffusion<K, false, false>(c);
+  if (c.correct_pressure_gradient) return pick_diffusion<K, true, true>(c);
+  return pick_diffusion<K, true, false>(c);
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ SchemeConfig scheme_config(const Scene& s) {
   c.params.viscous_factor = 8.0 * s.fluid.viscosity;  // K = 2 (n + 2), n = 2
   c.params.gravity = s.gravity;
   c.params.shifting_coefficient = s.scheme.shifting_coefficient;
+  c.params.density_diffusion = s.scheme.density_diffusion * c.h * s.sound_speed();
   return c;
 }
 

@@ -8,6 +8,7 @@ struct SchemeParams {
   double viscous_factor = 0.0;       // K nu, K = 2 (n + 2) = 8 in 2-D, of (3.35)
   double gravity = 0.0;              // vertical body acceleration g [m/s^2]
   double shifting_coefficient = 1.0;  // scales (3.41)
+  double density_diffusion = 0.0;     // delta h c0 of DensityDiffusion [m^2/s]; 0 = off
 };
 
 }  // namespace slamsph

@@ -79,6 +79,7 @@ void expect_same(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.scheme.free_surface_epsilon, b.scheme.free_surface_epsilon);
   EXPECT_EQ(a.scheme.shifting, b.scheme.shifting);
   EXPECT_EQ(a.scheme.shifting_coefficient, b.scheme.shifting_coefficient);
+  EXPECT_EQ(a.scheme.density_diffusion, b.scheme.density_diffusion);
   EXPECT_EQ(a.scheme.viscosity, b.scheme.viscosity);
   EXPECT_EQ(a.scheme.cfl, b.scheme.cfl);
   EXPECT_EQ(a.run.end_time, b.run.end_time);
@@ -323,6 +324,7 @@ TEST(Scene, OutOfRange) {
       {"scheme", "free_surface_threshold", "0"}, {"scheme", "free_surface_threshold", "1"},
       {"scheme", "free_surface_epsilon", "1.5"}, {"scheme", "free_surface_epsilon", "-0.1"},
       {"scheme", "shifting_coefficient", "-1"}, {"scheme", "cfl", "0"},
+      {"scheme", "density_diffusion", "-0.1"},  {"scheme", "density_diffusion", "1.5"},
       {"scheme", "cfl", "10.01"},               {"run", "end_time", "0"},
       {"run", "threads", "-1"},                 {"health", "max_density_deviation", "0"},
       {"health", "dt_floor_fraction", "1"},     {"health", "domain_margin", "-0.1"},
@@ -394,8 +396,10 @@ TEST(Scene, ErrorPrecedence) {
 
 TEST(Scene, ResolvedOptionsRoundTrip) {
   const Scene a = load_scene(kCase, {"scheme.kernel=wendland_c2", "scheme.cfl=5", "physics.viscosity=1.1e-6",
-                                     "output.directory=\"odd \\\"dir\\\"\"", "geometry.dx=0.0175"});
+                                     "output.directory=\"odd \\\"dir\\\"\"", "geometry.dx=0.0175",
+                                     "scheme.density_diffusion=0.1"});
   const std::string text = a.resolved_options();
+  EXPECT_NE(text.find("density_diffusion = 0.1\n"), std::string::npos) << text;
   EXPECT_NE(text.find("[geometry]\ndx = 0.0175\n"), std::string::npos) << text;
   EXPECT_NE(text.find("h_over_dx = 2.0\n"), std::string::npos) << text;  // resolved from the kernel
   EXPECT_NE(text.find("c0 = 44.29"), std::string::npos) << text;        // resolved from 10 sqrt(2 g H)
@@ -421,6 +425,8 @@ TEST(Scene, ResolvedOptionsRoundTripAwkwardNumbers) {
   const Scene b = parse_scene(a.resolved_options(), "resolved");
   expect_same(a, b);
   EXPECT_EQ(b.fluid.c0, 10.0);
+  // Off, the density diffusion is left out, so that older run files' options compare equal.
+  EXPECT_EQ(a.resolved_options().find("density_diffusion"), std::string::npos);
 }
 
 TEST(Scene, WedgeTablesAndTheirChecks) {

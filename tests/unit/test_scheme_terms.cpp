@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "lattice.hpp"
@@ -440,4 +441,92 @@ TEST(ViscousPenalty, ViscosityRisesTowardsTheSolidAndIsTheFluidsBeyondTheSupport
   // Rows 5 and 6 still reach the solid's top row (3h = 3.99 dx), row 7 no longer does.
   for (int r = 5; r <= 7; ++r) EXPECT_LT(row_nu[r], row_nu[r - 1]) << "row " << r;
   EXPECT_EQ(row_nu[7], nf);
+}
+
+namespace {
+// d rho / dt of the force pass with the particles at rest, so that continuity (3.34) adds nothing
+// and what remains is the density diffusion with coefficient delta h c0 = `coefficient`.
+std::vector<double> diffusion_rate(Particles& P, const Box& box, double dx, double coefficient,
+                                   const std::function<double(double, double)>& rho) {
+  SchemeConfig c = quintic_config(dx);
+  c.free_surface = false;
+  c.shifting = false;
+  c.extrapolated_wall_pressure = false;
+  c.params.density_diffusion = coefficient;
+  const Scheme scheme(c, kEos);
+  P.allocate_scratch(scheme.fields());
+  const NeighbourList list = sorted_neighbour_list(P, box, scheme);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    P.rho[i] = rho(P.x[i], P.y[i]);
+    P.vx[i] = P.vy[i] = 0.0;
+  }
+  scheme.kernel_sums(P, list, false);
+  scheme.pressure(P);
+  scheme.forces(P, list);
+  return P.drho;
+}
+
+[[gnu::noinline]] double wavy_density(double x, double y) {
+  return 1000.0 + 4.0 * std::sin(41.0 * x) * std::cos(29.0 * y);
+}
+}  // namespace
+
+TEST(DensityDiffusion, IsTheLaplacianOfTheDensityInTheInterior) {
+  // 2 sum_j (rho_j - rho_i) (r_ji . grad_i W_ij) / r^2 V_j -> lap(rho): on a regular lattice the
+  // first-order part cancels by symmetry and the second-order part is the kernel's second moment,
+  // -(1/2) int F r^2 dV = 1 per unit trace of the Hessian. rho = 1000 + a x^2 + b y^2 has
+  // lap(rho) = 2 (a + b) everywhere, so delta h c0 lap(rho) is the rate at every interior particle.
+  const int n = 40;
+  const double dx = 0.01, a = 300.0, b = -120.0, k = 0.1 * 1.33 * dx * 40.0;
+  Particles P = square_lattice(n, dx);
+  const auto rate = diffusion_rate(P, lattice_box(n, dx), dx, k, [&](double x, double y) {
+    return 1000.0 + a * x * x + b * y * y;
+  });
+  int checked = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    // Two supports from the edges, so that the neighbours' volumes 1/psi_j are the lattice's too
+    // (nearer, the cut supports of the neighbours leave a first-order part of a few 1e-3).
+    if (!interior(P, i, n, dx, 8.0 * dx)) continue;
+    // The quintic's lattice second moment at h = 1.33 dx, -sum_j F x_j^2 / sum_j W_j, is 1.00087
+    // (0.09 % above the continuous 1); 2e-3 leaves room for it and nothing else.
+    EXPECT_NEAR(rate[i], k * 2.0 * (a + b), 2e-3 * k * 2.0 * std::abs(a + b));
+    ++checked;
+  }
+  EXPECT_GT(checked, 300);
+  // And a uniform density gives no rate at all, boundary particles included.
+  Particles Q = square_lattice(n, dx, 0.25);
+  const auto still = diffusion_rate(Q, lattice_box(n, dx), dx, k, [](double, double) { return 1003.0; });
+  for (double r : still) EXPECT_EQ(r, 0.0);
+}
+
+TEST(DensityDiffusion, ExchangesDensityBetweenFluidPairsOnlyAndConservesItsVolumeSum) {
+  // The pair kernel -F(r_ij) V_i V_j is symmetric in i and j and the difference antisymmetric, so
+  // sum_i V_i d rho_i/dt = 0 over the fluid for any density field on any particles; the walls
+  // neither give nor take (their density is not a fluid state), so a wall density far from the
+  // fluid's leaves the fluid rates as they are.
+  const int n = 20, wall_rows = 4;
+  const double dx = 0.01, k = 0.1 * 1.33 * dx * 40.0;
+  // One compiled body and one set of positions for both runs: built or inlined twice, the
+  // compiler may contract an expression into an FMA in one place and not the other, and the two
+  // runs would then differ in the last bit before the walls' density could make them.
+  const auto field = &wavy_density;
+  Particles P = tank_bottom(n, dx, wall_rows, 0.25);
+  Particles Q = P;
+  const auto rate = diffusion_rate(P, lattice_box(n, dx), dx, k, field);
+  double sum = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.phase[i] == static_cast<std::uint8_t>(Phase::Fluid)) {
+      sum += P.volume[i] * rate[i];
+      scale += P.volume[i] * std::abs(rate[i]);
+    }
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LT(std::abs(sum), 1e-12 * scale);
+  const auto with_dense_walls = diffusion_rate(Q, lattice_box(n, dx), dx, k, [&](double x, double y) {
+    return y < wall_rows * dx ? 1100.0 : field(x, y);
+  });
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.phase[i] == static_cast<std::uint8_t>(Phase::Fluid)) {
+      EXPECT_EQ(with_dense_walls[i], rate[i]);
+    }
+  }
 }
