@@ -56,6 +56,10 @@ int run_command(const std::string& case_file, const std::vector<std::string>& se
   } catch (const slamsph::RunFileError& e) {
     std::cerr << "slamsph: error: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    // Anything the scene checks did not foresee: a message and a status, not an abort.
+    std::cerr << "slamsph: error: the run could not go on: " << e.what() << "\n";
+    return 1;
   }
 }
 

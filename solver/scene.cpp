@@ -27,6 +27,8 @@
 #include <set>
 #include <sstream>
 
+#include "solver/wedge_geometry.hpp"
+
 namespace slamsph {
 namespace {
 
@@ -495,6 +497,18 @@ void check_wedge(Scene& s, Loader& L) {
                " m) to fit inside the tank width " + show(s.tank.width) + " m");
   if (w.height < 2.0 * s.dx)
     L.fail("wedge.height", "expected a wedge at least 2 dx high, got " + show(w.height));
+  // A steep wedge whose top cuts its faces below the knuckles is a thin V: its top half-width
+  // height / tan(beta) must hold the first particle ring, half a spacing inside each face.
+  const double top_half = wedge_outline(w).right_knuckle.x;
+  if (w.breadth < 2.0 * s.dx)
+    L.fail("wedge.breadth", "expected a wedge at least 2 dx wide, got " + show(w.breadth));
+  else if (w.height >= 2.0 * s.dx && w.deadrise_deg > 0.0 && w.deadrise_deg < 90.0 &&
+           top_half < s.dx)
+    L.fail("wedge.deadrise_deg",
+           "expected a wedge at least 2 dx wide at its top: at deadrise " + show(w.deadrise_deg) +
+               " deg the faces reach the height " + show(w.height) + " m at a width of " +
+               show(2.0 * top_half) + " m, below 2 dx = " + show(2.0 * s.dx) +
+               " m (lower the deadrise or raise wedge.height)");
   if (s.motion.kind == MotionKind::ConstantVelocity && !(s.motion.velocity > 0.0))
     L.fail("motion.velocity", "expected a positive entry speed for constant_velocity, got " +
                                   show(s.motion.velocity));

@@ -440,6 +440,11 @@ TEST(Scene, WedgeTablesAndTheirChecks) {
   EXPECT_DOUBLE_EQ(parse(wedge + "[motion]\nvelocity = 10.0\n").sound_speed(), 100.0);
   expect_error(wedge + "[wedge]\ndeadrise_deg = 90.0\n", {"t.toml", "wedge.deadrise_deg", "0 < angle < 90"});
   expect_error(wedge + "[wedge]\nbreadth = 3.0\n", {"t.toml", "wedge.breadth", "fit inside the tank"});
+  // 89.9 deg with the thesis height 0.267 m: the faces meet the top 0.93 mm apart, below 2 dx.
+  expect_error(wedge + "[wedge]\ndeadrise_deg = 89.9\n", {"t.toml", "wedge.deadrise_deg", "at least 2 dx wide"});
+  expect_error(wedge + "[wedge]\nbreadth = 0.015\n", {"t.toml", "wedge.breadth", "at least 2 dx wide"});
+  // 85 deg is 46.7 mm wide at the top: it builds.
+  EXPECT_EQ(parse(wedge + "[wedge]\ndeadrise_deg = 85.0\n").wedge.deadrise_deg, 85.0);
   expect_error(wedge + "[motion]\nkind = \"spinning\"\n", {"t.toml", "motion.kind", "unknown motion"});
   expect_error(wedge + "[motion]\nvelocity = 0.0\n", {"t.toml", "motion.velocity", "positive entry speed"});
   expect_error(wedge + "[sensors]\ncount = 0\n", {"t.toml", "sensors.count", "integer >= 1"});
