@@ -2,6 +2,7 @@
 // Exit status: 0 completed, 1 the run stopped with a diagnosis (its run file says "failed"),
 // 2 bad input (nothing written).
 #include <CLI/CLI.hpp>
+#include <unistd.h>
 
 #include <algorithm>
 #include <iomanip>
@@ -21,6 +22,12 @@
 
 namespace {
 
+// 0 when unknown.
+double physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
 int run_command(const std::string& case_file, const std::vector<std::string>& sets,
                 const std::string& out, int threads, bool quiet) {
   slamsph::Scene scene;
@@ -28,6 +35,18 @@ int run_command(const std::string& case_file, const std::vector<std::string>& se
     scene = slamsph::load_scene(case_file, sets);
   } catch (const slamsph::SceneError& e) {
     std::cerr << "slamsph: error: " << e.what() << "\n";
+    return 2;
+  }
+  // A spacing too fine for this machine's memory is refused before anything is built or written
+  // (dx = 0.1 mm in the thesis tank would need 2.8e8 particles and about 200 GB).
+  const double particles = slamsph::estimated_particles(scene);
+  const double need = particles * slamsph::kBytesPerParticle;
+  const double have = physical_memory_bytes();
+  if (have > 0.0 && need > 0.8 * have) {
+    std::cerr << std::setprecision(3) << "slamsph: error: geometry.dx = " << scene.dx
+              << " m would need about " << particles << " particles and " << need / 1e9
+              << " GB of memory (about " << slamsph::kBytesPerParticle / 1e3
+              << " kB each); this machine has " << have / 1e9 << " GB\n";
     return 2;
   }
   slamsph::RunOptions options;

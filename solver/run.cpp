@@ -16,6 +16,7 @@
 #include "solver/run_file.hpp"
 #include "solver/simulation.hpp"
 #include "solver/version.hpp"
+#include "solver/wedge_geometry.hpp"
 
 namespace slamsph {
 
@@ -69,6 +70,26 @@ void snapshot(RunFile& file, Simulation& sim) {
 double sound_speed_margin(double sound_speed, double largest_fluid_speed) {
   return largest_fluid_speed > 0.0 ? sound_speed / largest_fluid_speed
                                    : std::numeric_limits<double>::infinity();
+}
+
+double estimated_particles(const Scene& scene) {
+  // The lattice of build_tank, in floating point so that an absurd spacing cannot overflow.
+  const double dx = scene.dx;
+  const double nx = std::round(scene.tank.width / dx), layers = scene.tank.wall_layers;
+  double n = nx * std::round(scene.tank.water_depth / dx) + layers * (nx + 2.0 * layers) +
+             2.0 * layers * std::round(scene.tank.height / dx);
+  if (scene.kind == SceneKind::Wedge) {
+    // A full body (wedge.layers = 0): its outline's area in particles of dx^2.
+    const WedgeOutline o = wedge_outline(scene.wedge);
+    double a = 0.0;
+    for (std::size_t i = 0; i < o.vertices.size(); ++i) {
+      const Point2& u = o.vertices[i];
+      const Point2& v = o.vertices[(i + 1) % o.vertices.size()];
+      a += 0.5 * (u.x * v.y - v.x * u.y);
+    }
+    n += std::abs(a) / (dx * dx);
+  }
+  return n;
 }
 
 RunResult run_scene(const Scene& scene, const RunOptions& options) {

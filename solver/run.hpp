@@ -40,6 +40,14 @@ inline double sound_speed_margin(const RunResult& r) {
   return sound_speed_margin(r.sound_speed, r.largest_fluid_speed);
 }
 
+// How many particles the scene will hold (tank, walls and a full wedge), from the geometry alone,
+// so that a spacing too fine for the machine is refused before anything is built.
+double estimated_particles(const Scene& scene);
+// Memory per particle of a run, measured with the wedge case (maximum resident set of the 30 deg
+// case at dx = 10 and 5 mm, 31 621 and 121 560 particles: 40.3 and 98.3 MB, 0.66 kB per particle
+// between them: the particle fields, the neighbour lists of about 50 entries, the cell grid).
+inline constexpr double kBytesPerParticle = 700.0;
+
 // Throws RunFileError when the run file cannot be written; every other problem of the run ends it
 // with completed = false and the run file marked "failed".
 RunResult run_scene(const Scene& scene, const RunOptions& options);

@@ -12,6 +12,7 @@
 
 #include "solver/run_file.hpp"
 #include "solver/scene.hpp"
+#include "solver/simulation.hpp"
 
 #ifndef SLAMSPH_SOURCE_DIR
 #error "SLAMSPH_SOURCE_DIR must name the repository root"
@@ -63,4 +64,21 @@ TEST(RunScene, SoundSpeedMarginWithoutMotionIsInfinite) {
   EXPECT_EQ(sound_speed_margin(r), std::numeric_limits<double>::infinity());
   r.largest_fluid_speed = 4.0;
   EXPECT_EQ(sound_speed_margin(r), 5.0);
+}
+
+TEST(RunScene, EstimatedParticlesMatchWhatTheSceneBuilds) {
+  // The tank's lattice is counted exactly; a full wedge is its outline's area in dx^2, against
+  // rings of particles about dx apart: within 2 % of the body's count at 20 mm, and the body is
+  // a few percent of the whole.
+  const std::string dir = std::string(SLAMSPH_SOURCE_DIR);
+  const Scene tank = load_scene(dir + "/cases/still_water_tank.toml", {"geometry.dx=0.02"});
+  EXPECT_EQ(estimated_particles(tank), static_cast<double>(Simulation(tank).particles().size()));
+  for (const char* deadrise : {"wedge.deadrise_deg=30", "wedge.deadrise_deg=10", "wedge.deadrise_deg=70"}) {
+    const Scene wedge = load_scene(dir + "/verification/cases/zhao_faltinsen/wedge_30deg.toml",
+                                   {"geometry.dx=0.02", deadrise});
+    const Simulation sim(wedge);
+    const auto built = static_cast<double>(sim.particles().size());
+    const auto body = static_cast<double>(sim.particles().count(Phase::Solid));
+    EXPECT_NEAR(estimated_particles(wedge), built, 0.02 * body + 1.0) << deadrise;
+  }
 }
