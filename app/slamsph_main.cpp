@@ -49,6 +49,8 @@ int run_command(const std::string& case_file, const std::vector<std::string>& se
               << " kB each); this machine has " << have / 1e9 << " GB\n";
     return 2;
   }
+  if (!quiet)
+    for (const std::string& note : scene.advisories()) std::cerr << "slamsph: note: " << note << "\n";
   slamsph::RunOptions options;
   options.out_dir = out;
   options.threads = threads;

@@ -841,20 +841,36 @@ double Scene::smoothing_length() const {
 // depth) that rule gives 0, and 10 m/s is used instead: set physics.c0 for such a case.
 double Scene::sound_speed() const {
   if (fluid.c0 > 0.0) return fluid.c0;
-  const double g = std::abs(gravity);
-  double speed = std::sqrt(2.0 * g * tank.water_depth);
-  if (kind == SceneKind::Wedge) {
-    // The body's speed at contact: V, or v0 + a tau after falling the drop height.
-    double v = motion.velocity;
-    if (motion.kind == MotionKind::FreeFall)
-      v = std::sqrt(motion.velocity * motion.velocity + 2.0 * g * wedge.drop_height);
-    if (motion.kind == MotionKind::ConstantAcceleration)
-      v = std::sqrt(std::max(0.0, motion.velocity * motion.velocity +
-                                      2.0 * motion.acceleration * wedge.drop_height));
-    speed = std::max(speed, v);
-  }
+  const double speed = std::max(std::sqrt(2.0 * std::abs(gravity) * tank.water_depth), entry_speed());
   if (speed > 0.0) return 10.0 * speed;
   return 10.0;
+}
+
+// The body's speed at contact: V, or v0 + a tau after falling the drop height.
+double Scene::entry_speed() const {
+  if (kind != SceneKind::Wedge) return 0.0;
+  const double v0 = motion.velocity, a = wedge.drop_height;
+  if (motion.kind == MotionKind::FreeFall) return std::sqrt(v0 * v0 + 2.0 * std::abs(gravity) * a);
+  if (motion.kind == MotionKind::ConstantAcceleration)
+    return std::sqrt(std::max(0.0, v0 * v0 + 2.0 * motion.acceleration * a));
+  return v0;
+}
+
+std::vector<std::string> Scene::advisories() const {
+  std::vector<std::string> notes;
+  const double c0 = sound_speed(), v = entry_speed();
+  if (v > 0.0 && c0 < 10.0 * v)
+    notes.push_back("physics.c0 = " + show(c0) + " m/s is " + show(std::round(10.0 * c0 / v) / 10.0) +
+                    " times the wedge's entry speed " + show(v) +
+                    " m/s; the thesis asks for at least 10 times the fastest flow (after (3.33)), "
+                    "and the jets run faster than the body");
+  const double support = support_factor(scheme.kernel) * smoothing_length() / dx;  // in dx
+  if (tank.wall_layers < support * (1.0 - 1e-9))
+    notes.push_back("geometry.wall_layers = " + std::to_string(tank.wall_layers) +
+                    " is thinner than the kernel's support, " + show(std::round(100.0 * support) / 100.0) +
+                    " dx: fluid next to the walls misses part of its support (the thesis uses 4 "
+                    "layers at h = 1.33 dx)");
+  return notes;
 }
 
 // Time from the start to the keel's contact: drop_height = v0 tau + a tau^2 / 2.

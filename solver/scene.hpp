@@ -199,6 +199,12 @@ struct Scene {
   double contact_delay() const;
   // Keel position across the tank, with the default (centre) resolved.
   double wedge_keel_x() const { return wedge.keel_x >= 0.0 ? wedge.keel_x : 0.5 * tank.width; }
+  // The wedge's speed when its keel meets the still surface (0 for a tank): V, or after the drop.
+  double entry_speed() const;
+  // What a run of this scene can do but a careful user would want to hear about before it starts:
+  // c0 below the thesis's ten times the body's entry speed (after (3.33)), fewer wall layers than
+  // the kernel's support. Empty when there is nothing to say.
+  std::vector<std::string> advisories() const;
   // Every option after defaults and overrides, as "key = value" lines in TOML syntax, in a fixed
   // order; this is what the run file records as the resolved options.
   std::string resolved_options() const;

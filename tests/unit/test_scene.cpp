@@ -429,6 +429,29 @@ TEST(Scene, ResolvedOptionsRoundTripAwkwardNumbers) {
   EXPECT_EQ(a.resolved_options().find("density_diffusion"), std::string::npos);
 }
 
+TEST(Scene, AdvisoriesForSpeedOfSoundAndWallLayers) {
+  const std::string wedge = "[scene]\nname = \"w\"\nkind = \"wedge\"\n[geometry]\ndx = 0.01\n";
+  // The default c0 is ten times the entry speed: nothing to say; nor for 4 layers at h = 1.33 dx
+  // (support 3.99 dx).
+  EXPECT_TRUE(parse(wedge + "[motion]\nvelocity = 2.0\n").advisories().empty());
+  // Free fall from a = 0.45 m under g = -9.81: entry speed sqrt(2 g a) = 2.971 m/s, so c0 = 20 is
+  // 6.7 times it.
+  const Scene fall = parse(wedge + "[wedge]\ndrop_height = 0.45\n[motion]\nkind = \"free_fall\"\n"
+                                   "velocity = 0.0\n[physics]\ngravity = -9.81\nc0 = 20.0\n");
+  EXPECT_NEAR(fall.entry_speed(), std::sqrt(2.0 * 9.81 * 0.45), 1e-12);
+  ASSERT_EQ(fall.advisories().size(), 1u);
+  EXPECT_NE(fall.advisories()[0].find("physics.c0 = 20 m/s is 6.7 times"), std::string::npos)
+      << fall.advisories()[0];
+  const Scene thin = parse(wedge + "wall_layers = 3\n");
+  ASSERT_EQ(thin.advisories().size(), 1u);
+  EXPECT_NE(thin.advisories()[0].find("geometry.wall_layers = 3"), std::string::npos);
+  // The cubic spline reaches 2h = 2.6 dx: 3 layers cover it.
+  EXPECT_TRUE(parse(wedge + "wall_layers = 3\n[scheme]\nkernel = \"cubic\"\n")
+                  .advisories()
+                  .empty());
+  EXPECT_EQ(parse(kMinimal).entry_speed(), 0.0);
+}
+
 TEST(Scene, WedgeTablesAndTheirChecks) {
   const std::string wedge = "[scene]\nname = \"w\"\nkind = \"wedge\"\n[geometry]\ndx = 0.01\n";
   const Scene s = parse(wedge + "[wedge]\ndeadrise_deg = 20.0\ndrop_height = 0.35\n[motion]\nvelocity = 2.0\n");
