@@ -80,14 +80,7 @@ double estimated_particles(const Scene& scene) {
              2.0 * layers * std::round(scene.tank.height / dx);
   if (scene.kind == SceneKind::Wedge) {
     // A full body (wedge.layers = 0): its outline's area in particles of dx^2.
-    const WedgeOutline o = wedge_outline(scene.wedge);
-    double a = 0.0;
-    for (std::size_t i = 0; i < o.vertices.size(); ++i) {
-      const Point2& u = o.vertices[i];
-      const Point2& v = o.vertices[(i + 1) % o.vertices.size()];
-      a += 0.5 * (u.x * v.y - v.x * u.y);
-    }
-    n += std::abs(a) / (dx * dx);
+    n += outline_area(wedge_outline(scene.wedge)) / (dx * dx);
   }
   return n;
 }

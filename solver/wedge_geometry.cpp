@@ -77,6 +77,8 @@ WedgeOutline wedge_outline(const WedgeGeometry& w) {
   return o;
 }
 
+double outline_area(const WedgeOutline& outline) { return std::abs(area(outline.vertices)); }
+
 std::vector<Point2> wedge_particles(const WedgeOutline& outline, double dx, int layers) {
   std::vector<Point2> out;
   for (int k = 0; layers == 0 || k < layers; ++k) {

@@ -22,6 +22,8 @@ struct WedgeOutline {
 };
 
 WedgeOutline wedge_outline(const WedgeGeometry& w);
+// The area the outline encloses [m^2 per m].
+double outline_area(const WedgeOutline& outline);
 
 // Particle positions in the wedge frame: `layers` offset copies (0 = until the body is full).
 std::vector<Point2> wedge_particles(const WedgeOutline& outline, double dx, int layers);
