@@ -499,11 +499,11 @@ void check_wedge(Scene& s, Loader& L) {
     L.fail("wedge.height", "expected a wedge at least 2 dx high, got " + show(w.height));
   // A steep wedge whose top cuts its faces below the knuckles is a thin V: its top half-width
   // height / tan(beta) must hold the first particle ring, half a spacing inside each face.
-  const double top_half = wedge_outline(w).right_knuckle.x;
+  const bool deadrise_valid = w.deadrise_deg > 0.0 && w.deadrise_deg < 90.0;
+  const double top_half = deadrise_valid ? wedge_outline(w).right_knuckle.x : half;
   if (w.breadth < 2.0 * s.dx)
     L.fail("wedge.breadth", "expected a wedge at least 2 dx wide, got " + show(w.breadth));
-  else if (w.height >= 2.0 * s.dx && w.deadrise_deg > 0.0 && w.deadrise_deg < 90.0 &&
-           top_half < s.dx)
+  else if (w.height >= 2.0 * s.dx && top_half < s.dx)
     L.fail("wedge.deadrise_deg",
            "expected a wedge at least 2 dx wide at its top: at deadrise " + show(w.deadrise_deg) +
                " deg the faces reach the height " + show(w.height) + " m at a width of " +
