@@ -87,19 +87,35 @@ int run_command(const std::string& case_file, const std::vector<std::string>& se
 #ifdef SLAMSPH_HAVE_VERIFICATION
 // Renders the results files that the verification suites wrote (ctest writes them under the
 // build's results/ directory) into Markdown and HTML reports with plots.
+// The suites with a results file (<suite>.results.toml) in `dir`, sorted.
+std::vector<std::string> suites_with_results(const std::string& dir) {
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const std::string tail = ".results.toml";
+    if (name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0)
+      found.push_back(name.substr(0, name.size() - tail.size()));
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
 int report_command(std::vector<std::string> suites, const std::string& results_dir,
                    const std::string& out_dir) {
   namespace fs = std::filesystem;
   namespace v = slamsph::verification;
-  if (suites.empty()) {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(results_dir, ec)) {
-      const std::string name = e.path().filename().string();
-      const std::string tail = ".results.toml";
-      if (name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0)
-        suites.push_back(name.substr(0, name.size() - tail.size()));
+  const std::vector<std::string> available = suites_with_results(results_dir);
+  for (const auto& suite : suites)
+    if (std::find(available.begin(), available.end(), suite) == available.end()) {
+      std::cerr << "slamsph: error: no results for suite " << suite << " in " << results_dir
+                << " (found: ";
+      for (std::size_t i = 0; i < available.size(); ++i) std::cerr << (i ? ", " : "") << available[i];
+      std::cerr << (available.empty() ? "none" : "") << "); run its tests first (ctest -L verification)\n";
+      return 2;
     }
-    std::sort(suites.begin(), suites.end());
+  if (suites.empty()) {
+    suites = available;
     if (suites.empty()) {
       std::cerr << "slamsph: error: no results files (*.results.toml) in " << results_dir
                 << "; run the suites first (ctest -L verification)\n";
@@ -142,7 +158,7 @@ int main(int argc, char** argv) {
       ->take_all();
   run->add_option("--out", out, "Output directory (default: the case's output.directory)");
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 4096));
   run->add_flag("--quiet", quiet, "No progress lines");
 
 #ifdef SLAMSPH_HAVE_VERIFICATION

@@ -36,6 +36,13 @@ slamsph_cli_failure(zero_dx 2 "geometry.dx: expected a positive" -- run ${SLAMSP
 slamsph_cli_failure(unknown_kernel 2 "scheme.kernel: unknown kernel" -- run ${SLAMSPH_TANK} --set scheme.kernel=sextic)
 slamsph_cli_failure(unknown_override 2 "scheme.cfll: unknown key" -- run ${SLAMSPH_TANK} --set scheme.cfll=0.2)
 slamsph_cli_failure(malformed_override 2 "expected key=value" -- run ${SLAMSPH_TANK} --set scheme.cfl)
+# A wedge too thin at its top for the spacing (89.9 deg, 0.267 m high: 0.93 mm wide) used to abort
+# in the particle builder.
+slamsph_cli_failure(steep_wedge 2 "wedge.deadrise_deg: expected a wedge at least 2 dx wide" --
+  run ${CMAKE_SOURCE_DIR}/cases/wedge_30deg_constant_velocity.toml --set wedge.deadrise_deg=89.9)
+# dx = 10 um in the thesis tank: 2.9e10 particles, some 20 TB; refused before anything is built.
+slamsph_cli_failure(spacing_beyond_memory 2 "geometry.dx = 1e-05 m would need about" --
+  run ${SLAMSPH_TANK} --set geometry.dx=0.00001)
 # An acoustic CFL of 5 on a small tank: the run must stop with a named diagnosis, exit 1, and
 # leave a run file that says failed.
 slamsph_cli_failure(unstable_cfl 1 "run stopped" --written -- run ${SLAMSPH_TANK}
