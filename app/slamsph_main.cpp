@@ -1,6 +1,7 @@
 // slamsph command line: `slamsph run CASE.toml [--set key=value ...] [--out DIR] [--threads N]`.
-// Exit status: 0 completed, 1 the run stopped with a diagnosis (its run file says "failed"),
-// 2 bad input (nothing written).
+// Exit status: 0 completed, 1 the run stopped with a diagnosis (its run file says "failed") or an
+// error no check foresaw (a message; a run file already begun may still say "running"), 2 bad input
+// (nothing written).
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
