@@ -18,7 +18,7 @@
 #ifdef SLAMSPH_HAVE_VERIFICATION
 #include <filesystem>
 
-#include "verification/suite_results.hpp"
+#include "verification/report/results.hpp"
 #endif
 
 namespace {

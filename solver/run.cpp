@@ -113,7 +113,9 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   file.set_attribute("threads", static_cast<std::int64_t>(result.threads));
   file.set_status("running");
 
-  Simulation sim(scene);
+  Simulation sim = options.prepared
+                       ? Simulation(scene, options.prepared->particles, options.prepared->domain)
+                       : Simulation(scene);
   const Particles& P = sim.particles();
   result.particles = P.size();
   file.set_attribute("particles", static_cast<std::int64_t>(P.size()));
@@ -195,11 +197,18 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   }
 
   Health health;
+  const auto observe = [&] {
+    if (!options.observe) return true;
+    sim.refresh_pressure();
+    return options.observe(sim);
+  };
+  bool observing = observe();
   const double end = scene.run.end_time;
   // A small tolerance so the last step that lands within rounding of end_time ends the run.
-  while (sim.time() < end * (1.0 - 1e-12)) {
+  while (observing && sim.time() < end * (1.0 - 1e-12)) {
     health = sim.step();
-    const bool last = !health.ok() || sim.time() >= end * (1.0 - 1e-12);
+    observing = observe();
+    const bool last = !health.ok() || !observing || sim.time() >= end * (1.0 - 1e-12);
     if (sim.steps() % scene.output.series_every == 0 || last) record();
     if (snap_dt > 0.0 && (sim.time() >= next_snapshot * (1.0 - 1e-12) || last)) {
       snapshot(file, sim);

@@ -1,17 +1,35 @@
 #pragma once
 // Runs a scene to its end time (or to a named failure) and writes its HDF5 run file.
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 
+#include "solver/cell_grid.hpp"
+#include "solver/particles.hpp"
 #include "solver/scene.hpp"
 
 namespace slamsph {
+
+class Simulation;
+
+// A particle set prepared by the caller, run in its own domain instead of the scene's geometry
+// (the rigid-body checks run a body alone, without a tank).
+struct PreparedStart {
+  Particles particles;
+  Box domain;
+};
 
 struct RunOptions {
   std::string out_dir;       // overrides the scene's output.directory when not empty
   int threads = 0;           // overrides run.threads when > 0
   std::ostream* progress = nullptr;  // progress lines go here (stderr in the CLI); null = silent
+  // Called once the simulation is built and after every step, with the pressure consistent with
+  // the density: for suites that measure what the run file does not hold. The run stops early
+  // when it returns false.
+  std::function<bool(const Simulation&)> observe;
+  std::optional<PreparedStart> prepared;
 };
 
 struct RunResult {

@@ -1,10 +1,17 @@
 # The verification layer's library: reference curves and their search path, interpolation, error
 # norms, convergence fits, Richardson/GCI, verdicts, case metrics and closed-form wedge theory.
 # It needs nothing from solver/ and must not link or include it.
-file(GLOB SLAMSPH_VERIFICATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# One folder a concept: metrics/ (norms, convergence, verdicts, the metric book), references/
+# (curves, their search path, interpolation), theory/ (Wagner, MLM, momentum theory) and report/
+# (the results model, figures, Markdown, HTML). The suites (suites/) are a library of their own.
+set(SLAMSPH_VERIFICATION_SOURCES)
+foreach(concept metrics references theory report)
+  file(GLOB concept_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${concept}/*.cpp)
+  list(APPEND SLAMSPH_VERIFICATION_SOURCES ${concept_sources})
+endforeach()
 add_library(slamsph_verification STATIC ${SLAMSPH_VERIFICATION_SOURCES})
 
-# Code includes "verification/norms.hpp": the include directory is the repository root (the
+# Code includes "verification/metrics/norms.hpp": the include directory is the repository root (the
 # parent of this directory, which is also correct when this directory is added from elsewhere).
 get_filename_component(SLAMSPH_VERIFICATION_REPO_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/.." ABSOLUTE)
 target_include_directories(slamsph_verification PUBLIC ${SLAMSPH_VERIFICATION_REPO_ROOT})

@@ -1,5 +1,5 @@
 // Observed order fits, Richardson extrapolation and Roache's GCI.
-#include "verification/convergence.hpp"
+#include "verification/metrics/convergence.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // The digitised Zhao & Faltinsen (1993) similarity curves, found through the reference search
 // path (SLAMSPH_REFERENCE_PATH; .ci/run points it at ../shared/reference/digitised). The curves
 // are not part of the repository: without them these tests skip.
-#include "verification/interpolation.hpp"
-#include "verification/norms.hpp"
-#include "verification/reference_curve.hpp"
-#include "verification/reference_search_path.hpp"
-#include "verification/wedge_theory.hpp"
+#include "verification/references/interpolation.hpp"
+#include "verification/metrics/norms.hpp"
+#include "verification/references/reference_curve.hpp"
+#include "verification/references/search_path.hpp"
+#include "verification/theory/wedge_theory.hpp"
 
 #include <gtest/gtest.h>
 

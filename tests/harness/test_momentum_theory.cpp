@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "verification/momentum_theory.hpp"
+#include "verification/theory/momentum_theory.hpp"
 
 using namespace slamsph::verification;
 

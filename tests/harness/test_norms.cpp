@@ -1,7 +1,7 @@
 // Interpolation of reference curves and error norms on the overlap.
-#include "verification/interpolation.hpp"
-#include "verification/norms.hpp"
-#include "verification/wedge_theory.hpp"
+#include "verification/references/interpolation.hpp"
+#include "verification/metrics/norms.hpp"
+#include "verification/theory/wedge_theory.hpp"
 
 #include <gtest/gtest.h>
 

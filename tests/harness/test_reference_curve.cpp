@@ -1,6 +1,6 @@
 // Reader and writer of the reference-curve CSV format.
 #include "harness_test_support.hpp"
-#include "verification/reference_curve.hpp"
+#include "verification/references/reference_curve.hpp"
 
 #include <gtest/gtest.h>
 

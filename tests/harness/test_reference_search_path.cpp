@@ -1,6 +1,6 @@
 // The reference search path: order, environment variable, "not available" message.
 #include "harness_test_support.hpp"
-#include "verification/reference_search_path.hpp"
+#include "verification/references/search_path.hpp"
 
 #include <gtest/gtest.h>
 
@@ -75,7 +75,7 @@ TEST(HarnessSearchPath, ProjectDirectoryIsTheRepositorysReferenceData) {
   EXPECT_TRUE(project.is_absolute());
   EXPECT_EQ(project.filename(), "reference_data");
   // Its parent is the repository root, which holds this library.
-  EXPECT_TRUE(fs::exists(project.parent_path() / "verification" / "reference_search_path.hpp"));
+  EXPECT_TRUE(fs::exists(project.parent_path() / "verification" / "references" / "search_path.hpp"));
 }
 
 TEST(HarnessSearchPath, NotAvailableMessageNamesFileAndDirectories) {

@@ -1,6 +1,6 @@
 // Suite results files (write, read back exactly) and the rendered report (Markdown, HTML, PNG).
-#include "verification/suite_results.hpp"
-#include "verification/verdict.hpp"
+#include "verification/report/results.hpp"
+#include "verification/metrics/verdict.hpp"
 
 #include <gtest/gtest.h>
 

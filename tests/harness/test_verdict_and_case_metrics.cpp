@@ -1,7 +1,7 @@
 // Verdicts, their Markdown table, and case metric files.
 #include "harness_test_support.hpp"
-#include "verification/case_metrics.hpp"
-#include "verification/verdict.hpp"
+#include "verification/metrics/metric_book.hpp"
+#include "verification/metrics/verdict.hpp"
 
 #include <gtest/gtest.h>
 

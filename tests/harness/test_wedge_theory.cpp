@@ -1,5 +1,5 @@
 // Closed-form wedge-entry references: Wagner and the modified Logvinovich model.
-#include "verification/wedge_theory.hpp"
+#include "verification/theory/wedge_theory.hpp"
 
 #include <gtest/gtest.h>
 

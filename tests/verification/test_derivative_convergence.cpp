@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "verification/case_metrics.hpp"
+#include "verification/metrics/metric_book.hpp"
 #include "verification/suites/convergence_suite.hpp"
 #include "verification_test_support.hpp"
 

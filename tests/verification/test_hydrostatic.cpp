@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "verification/case_metrics.hpp"
+#include "verification/metrics/metric_book.hpp"
 #include "verification/suites/hydrostatic_suite.hpp"
 #include "verification_test_support.hpp"
 

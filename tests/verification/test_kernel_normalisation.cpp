@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "solver/kernel.hpp"
-#include "verification/case_metrics.hpp"
+#include "verification/metrics/metric_book.hpp"
 #include "verification/suites/kernel_suite.hpp"
 #include "verification_test_support.hpp"
 

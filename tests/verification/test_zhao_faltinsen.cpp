@@ -25,10 +25,10 @@
 #include <string>
 #include <vector>
 
-#include "verification/case_metrics.hpp"
-#include "verification/reference_search_path.hpp"
+#include "verification/metrics/metric_book.hpp"
+#include "verification/references/search_path.hpp"
 #include "verification/suites/zhao_faltinsen_suite.hpp"
-#include "verification/wedge_theory.hpp"
+#include "verification/theory/wedge_theory.hpp"
 #include "verification_test_support.hpp"
 
 namespace tt = boost::test_tools;

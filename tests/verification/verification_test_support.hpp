@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "verification/case_metrics.hpp"
-#include "verification/suite_results.hpp"
-#include "verification/verdict.hpp"
+#include "verification/metrics/metric_book.hpp"
+#include "verification/report/results.hpp"
+#include "verification/metrics/verdict.hpp"
 
 namespace slamsph::verification::testing {
 

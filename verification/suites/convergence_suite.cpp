@@ -18,7 +18,7 @@
 #include "solver/particles.hpp"
 #include "solver/scheme.hpp"
 #include "solver/version.hpp"
-#include "verification/convergence.hpp"
+#include "verification/metrics/convergence.hpp"
 #include "verification/suites/suite_support.hpp"
 
 namespace slamsph::verification {

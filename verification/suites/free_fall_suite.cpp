@@ -11,10 +11,10 @@
 #include "solver/scene.hpp"
 #include "solver/version.hpp"
 #include "solver/wedge_geometry.hpp"
-#include "verification/momentum_theory.hpp"
-#include "verification/norms.hpp"
-#include "verification/reference_curve.hpp"
-#include "verification/reference_search_path.hpp"
+#include "verification/theory/momentum_theory.hpp"
+#include "verification/metrics/norms.hpp"
+#include "verification/references/reference_curve.hpp"
+#include "verification/references/search_path.hpp"
 #include "verification/suites/suite_support.hpp"
 
 namespace slamsph::verification {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "verification/suite_results.hpp"
+#include "verification/report/results.hpp"
 
 namespace slamsph::verification {
 

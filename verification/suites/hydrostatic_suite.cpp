@@ -17,7 +17,7 @@
 #include "solver/simulation.hpp"
 #include "solver/tank_geometry.hpp"
 #include "solver/version.hpp"
-#include "verification/convergence.hpp"
+#include "verification/metrics/convergence.hpp"
 #include "verification/suites/suite_support.hpp"
 
 namespace slamsph::verification {

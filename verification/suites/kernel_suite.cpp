@@ -19,7 +19,7 @@
 #include "solver/neighbour_list.hpp"
 #include "solver/scheme.hpp"
 #include "solver/version.hpp"
-#include "verification/gsl_support.hpp"
+#include "verification/metrics/gsl_support.hpp"
 #include "verification/suites/suite_support.hpp"
 
 namespace slamsph::verification {

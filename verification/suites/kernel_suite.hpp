@@ -7,7 +7,7 @@
 // Every value is judged against verification/cases/kernels/metrics.toml.
 #include <filesystem>
 
-#include "verification/suite_results.hpp"
+#include "verification/report/results.hpp"
 
 namespace slamsph::verification {
 

@@ -4,7 +4,7 @@
 // Archimedes draft. Every tolerance comes from verification/cases/rigid_body/metrics.toml.
 #include <filesystem>
 
-#include "verification/suite_results.hpp"
+#include "verification/report/results.hpp"
 
 namespace slamsph::verification {
 

@@ -14,8 +14,8 @@
 
 #include "solver/cell_grid.hpp"
 #include "solver/particles.hpp"
-#include "verification/case_metrics.hpp"
-#include "verification/verdict.hpp"
+#include "verification/metrics/metric_book.hpp"
+#include "verification/metrics/verdict.hpp"
 
 namespace slamsph::verification::suites {
 

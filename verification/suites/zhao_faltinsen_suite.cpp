@@ -20,14 +20,14 @@
 #include "solver/run_file.hpp"
 #include "solver/scene.hpp"
 #include "solver/version.hpp"
-#include "verification/case_metrics.hpp"
-#include "verification/convergence.hpp"
-#include "verification/interpolation.hpp"
-#include "verification/norms.hpp"
-#include "verification/reference_curve.hpp"
+#include "verification/metrics/metric_book.hpp"
+#include "verification/metrics/convergence.hpp"
+#include "verification/references/interpolation.hpp"
+#include "verification/metrics/norms.hpp"
+#include "verification/references/reference_curve.hpp"
 #include "verification/suites/cases_dir.hpp"
 #include "verification/suites/suite_support.hpp"
-#include "verification/wedge_theory.hpp"
+#include "verification/theory/wedge_theory.hpp"
 
 namespace slamsph::verification {
 
@@ -1146,7 +1146,7 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
         "digitised Cp(zeta) curves found on the reference search path (not carried by the "
         "project); "
         "Wagner's outer solution and the MLM (Korobkin 2004) computed by "
-        "`verification/wedge_theory.cpp`.");
+        "`verification/theory/wedge_theory.cpp`.");
     for (const std::string& p : provenance_notes) res.notes.push_back(p);
     bool any_reused = false;
     for (const CaseResult& cr : cases)

@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "verification/reference_search_path.hpp"
-#include "verification/suite_results.hpp"
+#include "verification/references/search_path.hpp"
+#include "verification/report/results.hpp"
 
 namespace slamsph::verification {
 

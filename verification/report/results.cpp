@@ -1,4 +1,4 @@
-#include "verification/suite_results.hpp"
+#include "verification/report/results.hpp"
 
 #include <fmt/format.h>
 #include <toml.hpp>

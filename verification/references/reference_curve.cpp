@@ -1,4 +1,4 @@
-#include "verification/reference_curve.hpp"
+#include "verification/references/reference_curve.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

@@ -1,6 +1,6 @@
-#include "verification/convergence.hpp"
+#include "verification/metrics/convergence.hpp"
 
-#include "verification/gsl_support.hpp"
+#include "verification/metrics/gsl_support.hpp"
 
 #include <fmt/format.h>
 #include <gsl/gsl_fit.h>

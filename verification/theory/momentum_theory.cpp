@@ -1,4 +1,4 @@
-#include "verification/momentum_theory.hpp"
+#include "verification/theory/momentum_theory.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>

@@ -1,6 +1,6 @@
-#include "verification/interpolation.hpp"
+#include "verification/references/interpolation.hpp"
 
-#include "verification/gsl_support.hpp"
+#include "verification/metrics/gsl_support.hpp"
 
 #include <fmt/format.h>
 #include <gsl/gsl_interp.h>

@@ -1,4 +1,4 @@
-#include "verification/norms.hpp"
+#include "verification/metrics/norms.hpp"
 
 #include <fmt/format.h>
 

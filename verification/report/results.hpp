@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "verification/verdict.hpp"
+#include "verification/metrics/verdict.hpp"
 
 namespace slamsph::verification {
 

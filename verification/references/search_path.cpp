@@ -1,4 +1,4 @@
-#include "verification/reference_search_path.hpp"
+#include "verification/references/search_path.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "verification/gsl_support.hpp"
+#include "verification/metrics/gsl_support.hpp"
 
 #include <fmt/format.h>
 

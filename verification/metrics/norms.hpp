@@ -7,8 +7,8 @@
 // rel_L1 = L1(e) / L1(ref), and so on. When the reference norm is zero the relative norm is 0 if
 // the error norm is zero too and +infinity otherwise. NaN in a computed value propagates into the
 // norms (a verdict on a NaN fails; it is never hidden).
-#include "verification/interpolation.hpp"
-#include "verification/reference_curve.hpp"
+#include "verification/references/interpolation.hpp"
+#include "verification/references/reference_curve.hpp"
 
 #include <cstddef>
 #include <vector>

@@ -11,7 +11,7 @@
 //
 // Only [[metric]] tables are allowed at top level and only these keys inside them: anything else
 // (a typo such as "tolerence") is an error naming the file, the metric and the line.
-#include "verification/verdict.hpp"
+#include "verification/metrics/verdict.hpp"
 
 #include <cstddef>
 #include <filesystem>

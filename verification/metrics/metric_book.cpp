@@ -1,4 +1,4 @@
-#include "verification/case_metrics.hpp"
+#include "verification/metrics/metric_book.hpp"
 
 #include <fmt/format.h>
 #include <toml.hpp>

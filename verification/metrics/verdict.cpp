@@ -1,4 +1,4 @@
-#include "verification/verdict.hpp"
+#include "verification/metrics/verdict.hpp"
 
 #include <fmt/format.h>
 

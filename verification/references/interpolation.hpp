@@ -10,7 +10,7 @@
 // An Interpolant keeps a gsl_interp_accel (a lookup cache) that evaluation updates: one object must
 // not be evaluated from two threads at once. Copies build their own GSL state; a moved-from
 // Interpolant may only be destroyed or assigned to.
-#include "verification/reference_curve.hpp"
+#include "verification/references/reference_curve.hpp"
 
 #include <memory>
 #include <optional>

@@ -1,6 +1,6 @@
-#include "verification/wedge_theory.hpp"
+#include "verification/theory/wedge_theory.hpp"
 
-#include "verification/gsl_support.hpp"
+#include "verification/metrics/gsl_support.hpp"
 
 #include <fmt/format.h>
 #include <gsl/gsl_integration.h>
