@@ -19,7 +19,7 @@
 #include "solver/scheme.hpp"
 #include "solver/version.hpp"
 #include "verification/metrics/convergence.hpp"
-#include "verification/suites/suite_support.hpp"
+#include "verification/suites/common/suite_support.hpp"
 
 namespace slamsph::verification {
 namespace {

@@ -15,7 +15,7 @@
 #include "verification/metrics/norms.hpp"
 #include "verification/references/reference_curve.hpp"
 #include "verification/references/search_path.hpp"
-#include "verification/suites/suite_support.hpp"
+#include "verification/suites/common/suite_support.hpp"
 
 namespace slamsph::verification {
 

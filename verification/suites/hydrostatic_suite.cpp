@@ -18,7 +18,7 @@
 #include "solver/tank_geometry.hpp"
 #include "solver/version.hpp"
 #include "verification/metrics/convergence.hpp"
-#include "verification/suites/suite_support.hpp"
+#include "verification/suites/common/suite_support.hpp"
 
 namespace slamsph::verification {
 namespace {

@@ -12,7 +12,7 @@
 #include "solver/tank_geometry.hpp"
 #include "solver/version.hpp"
 #include "solver/wedge_geometry.hpp"
-#include "verification/suites/suite_support.hpp"
+#include "verification/suites/common/suite_support.hpp"
 
 namespace slamsph::verification {
 

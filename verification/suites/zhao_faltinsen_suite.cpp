@@ -25,8 +25,8 @@
 #include "verification/references/interpolation.hpp"
 #include "verification/metrics/norms.hpp"
 #include "verification/references/reference_curve.hpp"
-#include "verification/suites/cases_dir.hpp"
-#include "verification/suites/suite_support.hpp"
+#include "verification/suites/common/cases_dir.hpp"
+#include "verification/suites/common/suite_support.hpp"
 #include "verification/theory/wedge_theory.hpp"
 
 namespace slamsph::verification {

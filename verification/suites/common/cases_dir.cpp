@@ -1,4 +1,4 @@
-#include "verification/suites/cases_dir.hpp"
+#include "verification/suites/common/cases_dir.hpp"
 
 namespace slamsph::verification {
 
