@@ -85,6 +85,17 @@ double estimated_particles(const Scene& scene) {
   return n;
 }
 
+bool reusable_run_file(const std::string& path, const Scene& scene) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return false;
+  try {
+    return RunFileReader::string_attribute(path, "status") == "completed" &&
+           RunFileReader::string_attribute(path, "resolved_options") == scene.resolved_options();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 RunResult run_scene(const Scene& scene, const RunOptions& options) {
   RunResult result;
   const int threads = options.threads > 0 ? options.threads : scene.run.threads;

@@ -66,6 +66,10 @@ double estimated_particles(const Scene& scene);
 // between them: the particle fields, the neighbour lists of about 50 entries, the cell grid).
 inline constexpr double kBytesPerParticle = 700.0;
 
+// Whether the run file at `path` holds a completed run of exactly this scene (its resolved options),
+// so that a suite may judge it instead of running it again. False for a missing or unreadable file.
+bool reusable_run_file(const std::string& path, const Scene& scene);
+
 // Throws RunFileError when the run file cannot be written; every other problem of the run ends it
 // with completed = false and the run file marked "failed".
 RunResult run_scene(const Scene& scene, const RunOptions& options);

@@ -352,17 +352,6 @@ double peak_fall_width(const ReferenceCurve& curve) {
   return f.x[hi] - f.x[ip];
 }
 
-bool reusable(const std::string& file, const Scene& scene) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) return false;
-  try {
-    return RunFileReader::string_attribute(file, "status") == "completed" &&
-           RunFileReader::string_attribute(file, "resolved_options") == scene.resolved_options();
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 // Relative L2 of the pooled profile over zeta in [-1, 0] against the MLM of the deadrise.
 double lower_face_against_mlm(const CpProfile& pooled, double beta) {
   std::vector<double> e, r;
@@ -645,7 +634,7 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
                         "window T = {} s",
                         it->case_file, scene.run.end_time, cr.T));
       const std::string file = (opt.run_dir / (scene.name + ".h5")).string();
-      if (opt.reuse_runs && reusable(file, scene)) {
+      if (opt.reuse_runs && reusable_run_file(file, scene)) {
         m.reused = true;
         m.completed = true;
         m.run_file = file;
