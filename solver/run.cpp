@@ -13,7 +13,10 @@
 #include <sstream>
 #include <vector>
 
+#include "solver/run_attributes.hpp"
 #include "solver/run_file.hpp"
+#include "solver/run_record.hpp"
+#include "solver/series_columns.hpp"
 #include "solver/simulation.hpp"
 #include "solver/version.hpp"
 #include "solver/wedge_geometry.hpp"
@@ -65,6 +68,158 @@ void snapshot(RunFile& file, Simulation& sim) {
   file.write_snapshot(v);
 }
 
+// What the run file says before the simulation is built: the case, its options and the start.
+void open_record(RunFile& file, const Scene& scene, int threads) {
+  const std::string resolved = scene.resolved_options();
+  file.set_attribute("code_version", std::string(code_version()));
+  file.set_attribute("scene_name", scene.name);
+  file.set_attribute("case_file", recorded_case_path(scene.source_path));
+  file.set_attribute("case_text", scene.source_text);
+  file.set_attribute("overrides", join(scene.overrides));
+  file.set_attribute("resolved_options", resolved);
+  file.set_attribute("resolved_options_hash", options_hash(resolved));
+  file.set_attribute("start_time", utc_now());
+  file.set_attribute("threads", static_cast<std::int64_t>(threads));
+  file.set_status("running");
+}
+
+// The numbers the run derived from its scene, and the body's, once the simulation is built.
+void record_derived(RunFile& file, const Scene& scene, const Simulation& sim) {
+  const Particles& P = sim.particles();
+  file.set_attribute("particles", static_cast<std::int64_t>(P.size()));
+  file.set_attribute("fluid_particles", static_cast<std::int64_t>(P.count(Phase::Fluid)));
+  file.set_attribute("smoothing_length", sim.smoothing_length());
+  file.set_attribute("sound_speed", scene.sound_speed());
+  file.set_attribute("tait_b", sim.scheme().eos().B);
+  file.set_attribute("first_dt", sim.initial_dt());
+  file.set_attribute("entry_speed", scene.entry_speed());
+  file.set_attribute("contact_delay_s", scene.contact_delay());
+  if (const Body* b = sim.body()) {
+    std::vector<double> arcs;
+    for (const auto& s : b->sensors) arcs.push_back(s.arc);
+    file.set_attribute("sensor_arc_lengths", arcs);
+    file.set_attribute("still_surface_y", sim.surface());
+    file.set_attribute("body_mass", b->mass.mass);
+    file.set_attribute("body_area", b->mass.area);
+    file.set_attribute("body_inertia", b->mass.inertia);
+  }
+}
+
+// The series of one run: its columns, and the extremes of what it has recorded.
+class SeriesRecord {
+ public:
+  SeriesRecord(RunFile& file, const Simulation& sim) : file_(file), layout_(sim) {
+    file_.define_series(layout_.names());
+  }
+  void append(Simulation& sim) {
+    sim.refresh_pressure();
+    const RowState state(sim);
+    file_.append_series(layout_.row(state));
+    largest_speed_ = std::max(largest_speed_, state.diagnostics.max_speed);
+    largest_deviation_ = std::max(largest_deviation_, state.diagnostics.max_density_deviation);
+  }
+  double largest_speed() const { return largest_speed_; }
+  double largest_deviation() const { return largest_deviation_; }
+
+ private:
+  RunFile& file_;
+  SeriesLayout layout_;
+  double largest_speed_ = 0.0, largest_deviation_ = 0.0;
+};
+
+// Snapshots at whole multiples of output.snapshot_interval, counted from the contact.
+class SnapshotSchedule {
+ public:
+  SnapshotSchedule(RunFile& file, Simulation& sim, double interval) : file_(file), dt_(interval) {
+    if (dt_ <= 0.0) return;
+    snapshot(file_, sim);
+    next_ = (std::floor(sim.time() / dt_ + 1e-9) + 1.0) * dt_;
+  }
+  void after_step(Simulation& sim, bool last) {
+    if (dt_ <= 0.0 || !(sim.time() >= next_ * (1.0 - 1e-12) || last)) return;
+    snapshot(file_, sim);
+    while (next_ <= sim.time() * (1.0 + 1e-12)) next_ += dt_;
+  }
+
+ private:
+  RunFile& file_;
+  double dt_, next_ = 0.0;
+};
+
+// The progress line: simulated time, step, dt, ETA and throughput.
+void print_progress(std::ostream& out, const Simulation& sim, double start, double end,
+                    double wall) {
+  const double rate =
+      wall > 0 ? static_cast<double>(sim.steps()) * static_cast<double>(sim.particles().size()) / wall
+               : 0.0;
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(4) << "t = " << sim.time() << " / " << end << " s  step "
+    << sim.steps() << "  dt " << std::scientific << std::setprecision(2) << sim.last_dt()
+    << " s  ETA " << format_duration(wall * (end - sim.time()) / (sim.time() - start)) << "  "
+    << std::fixed << std::setprecision(3) << rate / 1e6 << " M particle-steps/s\n";
+  out << o.str() << std::flush;
+}
+
+class WallClock {
+ public:
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// Steps the simulation to end_time, recording rows and snapshots, until it fails or the observer
+// says stop. The observer sees the simulation once before the first step and after every step.
+Health run_loop(Simulation& sim, const Scene& scene, const RunOptions& options, RunFile& file,
+                SeriesRecord& series, const WallClock& wall) {
+  series.append(sim);
+  const double start = sim.time();  // negative when the wedge starts above the water
+  SnapshotSchedule snapshots(file, sim, scene.output.snapshot_interval);
+  const auto observe = [&] {
+    if (!options.observe) return true;
+    sim.refresh_pressure();
+    return options.observe(sim);
+  };
+  Health health;
+  bool observing = observe();
+  const double end = scene.run.end_time;
+  // A small tolerance so the last step that lands within rounding of end_time ends the run.
+  while (observing && sim.time() < end * (1.0 - 1e-12)) {
+    health = sim.step();
+    observing = observe();
+    const bool last = !health.ok() || !observing || sim.time() >= end * (1.0 - 1e-12);
+    if (sim.steps() % scene.output.series_every == 0 || last) series.append(sim);
+    snapshots.after_step(sim, last);
+    if (options.progress && (sim.steps() % scene.output.progress_every == 0 || last))
+      print_progress(*options.progress, sim, start, end, wall.seconds());
+    if (!health.ok()) break;
+  }
+  return health;
+}
+
+// What the run file says at the end: how the run went and the extremes of its series.
+void finish_record(RunFile& file, const RunResult& r) {
+  file.set_attribute("wall_time_s", r.wall_seconds);
+  file.set_attribute("steps", static_cast<std::int64_t>(r.steps));
+  file.set_attribute("simulated_time_s", r.simulated_time);
+  file.set_attribute("particle_steps_per_second", r.particle_steps_per_second);
+  file.set_attribute("failure", r.failure);
+  file.set_attribute("largest_fluid_speed", r.largest_fluid_speed);
+  file.set_attribute("largest_density_deviation", r.largest_density_deviation);
+  file.set_attribute("sound_speed_over_largest_speed", sound_speed_margin(r));
+  file.set_status(r.completed ? "completed" : "failed", r.diagnosis);
+}
+
+RunFile create_run_file(const Scene& scene, const RunOptions& options) {
+  const std::string dir = options.out_dir.empty() ? scene.output.directory : options.out_dir;
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw RunFileError("cannot create output directory " + dir + ": " + ec.message());
+  return RunFile((std::filesystem::path(dir) / (scene.name + ".h5")).string());
+}
+
 }  // namespace
 
 double sound_speed_margin(double sound_speed, double largest_fluid_speed) {
@@ -85,12 +240,15 @@ double estimated_particles(const Scene& scene) {
   return n;
 }
 
+std::string resolved_options_hash(const Scene& scene) { return options_hash(scene.resolved_options()); }
+
 bool reusable_run_file(const std::string& path, const Scene& scene) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return false;
   try {
-    return RunFileReader::string_attribute(path, "status") == "completed" &&
-           RunFileReader::string_attribute(path, "resolved_options") == scene.resolved_options();
+    const RunRecord run(path);
+    return run.has_attribute("resolved_options_hash") && run.status() == "completed" &&
+           run.text("resolved_options_hash") == resolved_options_hash(scene);
   } catch (const std::exception&) {
     return false;
   }
@@ -102,143 +260,21 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   if (threads > 0) omp_set_num_threads(threads);
   result.threads = omp_get_max_threads();
 
-  const std::string dir = options.out_dir.empty() ? scene.output.directory : options.out_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw RunFileError("cannot create output directory " + dir + ": " + ec.message());
-  RunFile file((std::filesystem::path(dir) / (scene.name + ".h5")).string());
+  RunFile file = create_run_file(scene, options);
   result.run_file = file.path();
   result.xdmf_file = file.xdmf_path();
-
-  const auto wall_start = std::chrono::steady_clock::now();
-  auto wall = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  };
-  file.set_attribute("code_version", std::string(code_version()));
-  file.set_attribute("scene_name", scene.name);
-  file.set_attribute("case_file", scene.source_path);
-  file.set_attribute("case_text", scene.source_text);
-  file.set_attribute("overrides", join(scene.overrides));
-  file.set_attribute("resolved_options", scene.resolved_options());
-  file.set_attribute("start_time", utc_now());
-  file.set_attribute("threads", static_cast<std::int64_t>(result.threads));
-  file.set_status("running");
+  const WallClock wall;
+  open_record(file, scene, result.threads);
 
   Simulation sim = options.prepared
                        ? Simulation(scene, options.prepared->particles, options.prepared->domain)
                        : Simulation(scene);
-  const Particles& P = sim.particles();
-  result.particles = P.size();
-  file.set_attribute("particles", static_cast<std::int64_t>(P.size()));
-  file.set_attribute("fluid_particles", static_cast<std::int64_t>(P.count(Phase::Fluid)));
-  file.set_attribute("smoothing_length", sim.smoothing_length());
-  file.set_attribute("sound_speed", scene.sound_speed());
+  result.particles = sim.particles().size();
+  record_derived(file, scene, sim);
+  SeriesRecord series(file, sim);
+  const Health health = run_loop(sim, scene, options, file, series, wall);
 
-  std::vector<std::string> columns{"time", "dt", "kinetic_energy", "fluid_mass",
-                                   "max_density_deviation", "max_speed", "free_surface_particles"};
-  for (const auto& probe : scene.probes) columns.push_back("probe_" + probe.name);
-  const std::size_t body_column = columns.size();
-  const bool linear_sensors = scene.sensors.reading == SensorReading::Linear;
-  if (sim.body()) {
-    // The keel's height above the still surface, its vertical velocity, the fluid force on the
-    // body, and each face sensor's pressure with its Shepard weight (about 1/2 with full fluid
-    // support on one side of a flat face, less where the support is cut off), and the other
-    // reading of the same sensor (sensor_k_linear or sensor_k_shepard) to set beside it.
-    for (const char* c : {"body_z", "body_vy", "body_force_x", "body_force_y", "body_theta"})
-      columns.push_back(c);
-    for (std::size_t k = 0; k < sim.body()->sensors.size(); ++k) {
-      columns.push_back("sensor_" + std::to_string(k));
-      columns.push_back("sensor_" + std::to_string(k) + "_weight");
-      columns.push_back("sensor_" + std::to_string(k) + (linear_sensors ? "_shepard" : "_linear"));
-    }
-    const auto& sensors = sim.body()->sensors;
-    std::vector<double> arcs;
-    for (const auto& s : sensors) arcs.push_back(s.arc);
-    std::ostringstream a;
-    a.precision(17);
-    for (std::size_t k = 0; k < arcs.size(); ++k) a << (k ? "," : "") << arcs[k];
-    file.set_attribute("sensor_arc_lengths", a.str());
-    file.set_attribute("still_surface_y", sim.surface());
-    file.set_attribute("contact_delay_s", scene.contact_delay());
-    file.set_attribute("body_mass", sim.body()->mass.mass);
-    file.set_attribute("body_area", sim.body()->mass.area);
-    file.set_attribute("body_inertia", sim.body()->mass.inertia);
-  }
-  file.define_series(columns);
-  std::vector<double> row(columns.size());
-  auto record = [&] {
-    sim.refresh_pressure();
-    const Diagnostics d = sim.diagnostics();
-    row[0] = sim.time();
-    row[1] = sim.last_dt();
-    row[2] = d.kinetic_energy;
-    row[3] = d.fluid_mass;
-    row[4] = d.max_density_deviation;
-    row[5] = d.max_speed;
-    result.largest_fluid_speed = std::max(result.largest_fluid_speed, d.max_speed);
-    result.largest_density_deviation =
-        std::max(result.largest_density_deviation, d.max_density_deviation);
-    row[6] = static_cast<double>(d.free_surface_particles);
-    for (std::size_t k = 0; k < scene.probes.size(); ++k)
-      row[7 + k] = sim.probe_pressure(scene.probes[k].x, scene.probes[k].y);
-    if (const Body* b = sim.body()) {
-      std::size_t c = body_column;
-      row[c++] = b->keel().y - sim.surface();
-      row[c++] = b->keel_vy();
-      row[c++] = b->force_x;
-      row[c++] = b->force_y;
-      row[c++] = b->state.theta;
-      for (const ProbeReading& r : sim.sensor_readings()) {
-        row[c++] = r.pressure;
-        row[c++] = r.weight;
-        row[c++] = linear_sensors ? r.shepard : r.linear;
-      }
-    }
-    file.append_series(row);
-  };
-
-  record();
-  const double start = sim.time();  // negative when the wedge starts above the water
-  double next_snapshot = 0.0;
-  const double snap_dt = scene.output.snapshot_interval;
-  if (snap_dt > 0.0) {
-    snapshot(file, sim);
-    // Snapshots at whole multiples of the interval, counted from the contact.
-    next_snapshot = (std::floor(start / snap_dt + 1e-9) + 1.0) * snap_dt;
-  }
-
-  Health health;
-  const auto observe = [&] {
-    if (!options.observe) return true;
-    sim.refresh_pressure();
-    return options.observe(sim);
-  };
-  bool observing = observe();
-  const double end = scene.run.end_time;
-  // A small tolerance so the last step that lands within rounding of end_time ends the run.
-  while (observing && sim.time() < end * (1.0 - 1e-12)) {
-    health = sim.step();
-    observing = observe();
-    const bool last = !health.ok() || !observing || sim.time() >= end * (1.0 - 1e-12);
-    if (sim.steps() % scene.output.series_every == 0 || last) record();
-    if (snap_dt > 0.0 && (sim.time() >= next_snapshot * (1.0 - 1e-12) || last)) {
-      snapshot(file, sim);
-      while (next_snapshot <= sim.time() * (1.0 + 1e-12)) next_snapshot += snap_dt;
-    }
-    if (options.progress && (sim.steps() % scene.output.progress_every == 0 || last)) {
-      const double w = wall();
-      const double rate = w > 0 ? static_cast<double>(sim.steps()) * static_cast<double>(P.size()) / w : 0.0;
-      std::ostringstream o;
-      o << std::fixed << std::setprecision(4) << "t = " << sim.time() << " / " << end << " s  step "
-        << sim.steps() << "  dt " << std::scientific << std::setprecision(2) << sim.last_dt()
-        << " s  ETA " << format_duration(w * (end - sim.time()) / (sim.time() - start)) << "  "
-        << std::fixed << std::setprecision(3) << rate / 1e6 << " M particle-steps/s\n";
-      *options.progress << o.str() << std::flush;
-    }
-    if (!health.ok()) break;
-  }
-
-  result.wall_seconds = wall();
+  result.wall_seconds = wall.seconds();
   result.steps = sim.steps();
   result.simulated_time = sim.time();
   result.completed = health.ok();
@@ -247,16 +283,10 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   result.particle_steps_per_second =
       result.wall_seconds > 0 ? static_cast<double>(result.steps) * static_cast<double>(result.particles) / result.wall_seconds
                               : 0.0;
-  file.set_attribute("wall_time_s", result.wall_seconds);
-  file.set_attribute("steps", static_cast<std::int64_t>(result.steps));
-  file.set_attribute("simulated_time_s", result.simulated_time);
-  file.set_attribute("particle_steps_per_second", result.particle_steps_per_second);
-  file.set_attribute("failure", result.failure);
   result.sound_speed = scene.sound_speed();
-  file.set_attribute("largest_fluid_speed", result.largest_fluid_speed);
-  file.set_attribute("largest_density_deviation", result.largest_density_deviation);
-  file.set_attribute("sound_speed_over_largest_speed", sound_speed_margin(result));
-  file.set_status(result.completed ? "completed" : "failed", result.diagnosis);
+  result.largest_fluid_speed = series.largest_speed();
+  result.largest_density_deviation = series.largest_deviation();
+  finish_record(file, result);
   return result;
 }
 

@@ -66,11 +66,18 @@ double estimated_particles(const Scene& scene);
 // between them: the particle fields, the neighbour lists of about 50 entries, the cell grid).
 inline constexpr double kBytesPerParticle = 700.0;
 
-// Whether the run file at `path` holds a completed run of exactly this scene (its resolved options),
-// so that a suite may judge it instead of running it again. False for a missing or unreadable file.
+// The key of run reuse: options_hash (run_attributes.hpp) of the scene's resolved options, which
+// the run file records as resolved_options_hash.
+std::string resolved_options_hash(const Scene& scene);
+
+// Whether the run file at `path` holds a completed run of exactly this scene (the hash of its
+// resolved options), so that a suite may judge it instead of running it again. False for a
+// missing or unreadable file, and for one written before the hash was recorded.
 bool reusable_run_file(const std::string& path, const Scene& scene);
 
-// Throws RunFileError when the run file cannot be written; every other problem of the run ends it
+// The run file records the scene (run_attributes.hpp) and one series row (series_columns.hpp)
+// every output.series_every steps and at the end. Throws RunFileError when the run file cannot be
+// written; every other problem of the run ends it
 // with completed = false and the run file marked "failed".
 RunResult run_scene(const Scene& scene, const RunOptions& options);
 

@@ -1,11 +1,12 @@
 #pragma once
-// The HDF5 run file of one run, and its XDMF description for ParaView.
+// The HDF5 run file of one run, and its XDMF description for ParaView. Written here (RunFile),
+// read back by RunRecord (run_record.hpp). What a run puts in it is declared in run_attributes.hpp
+// and series_columns.hpp.
 //
 // Layout (documented in README.md):
-//   /                       attributes: code_version, scene_name, case_file, case_text,
-//                           resolved_options, overrides, start_time (ISO 8601 UTC), wall_time_s,
-//                           threads, status ("running" | "completed" | "failed"), diagnosis,
-//                           plus any further attributes the caller sets
+//   /                       attributes: status ("running" | "completed" | "failed"), diagnosis,
+//                           plus what the caller sets: scalar UTF-8 strings, float64 or int64
+//                           numbers, and numeric lists (1-D float64)
 //   /series/<column>        1-D float64 datasets, one per time-series column, all the same length
 //   /snapshots/<NNNNNN>/    one group per particle snapshot, attribute "time";
 //                           datasets x, y, vx, vy, p, rho (float64), phase, free_surface (uint8),
@@ -61,6 +62,7 @@ class RunFile {
   void set_attribute(const std::string& name, const std::string& value);
   void set_attribute(const std::string& name, double value);
   void set_attribute(const std::string& name, std::int64_t value);
+  void set_attribute(const std::string& name, const std::vector<double>& values);
 
   // Declares the time-series columns once, before the first row.
   void define_series(const std::vector<std::string>& columns);
@@ -79,10 +81,13 @@ class RunFile {
   std::unique_ptr<Impl> impl_;
 };
 
-// Reading back, for tests and for the verification layer.
+// Reading back one item per call (each call opens and closes the file); RunRecord
+// (run_record.hpp) opens it once and reads many.
 struct RunFileReader {
   static std::string string_attribute(const std::string& path, const std::string& name);
   static double double_attribute(const std::string& path, const std::string& name);
+  // A numeric list attribute (sensor_arc_lengths).
+  static std::vector<double> doubles_attribute(const std::string& path, const std::string& name);
   static std::vector<double> series(const std::string& path, const std::string& column);
   static bool has_series(const std::string& path, const std::string& column);
   static std::vector<std::string> snapshot_groups(const std::string& path);

@@ -1,4 +1,5 @@
-// run_scene on a small still tank: what the run file says about the run as a whole.
+// run_scene on a small still tank and a short wedge entry: what the run file says about the run,
+// its declared attributes and columns against README.md, and when a run file is reused.
 #include "solver/run.hpp"
 
 #include <gtest/gtest.h>
@@ -6,12 +7,20 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
+#include <regex>
+#include <set>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "solver/run_attributes.hpp"
 #include "solver/run_file.hpp"
+#include "solver/run_record.hpp"
 #include "solver/scene.hpp"
+#include "solver/series_columns.hpp"
 #include "solver/simulation.hpp"
 
 #ifndef SLAMSPH_SOURCE_DIR
@@ -81,4 +90,188 @@ TEST(RunScene, EstimatedParticlesMatchWhatTheSceneBuilds) {
     const auto body = static_cast<double>(sim.particles().count(Phase::Solid));
     EXPECT_NEAR(estimated_particles(wedge), built, 0.02 * body + 1.0) << deadrise;
   }
+}
+
+namespace {
+
+const std::string kSource = SLAMSPH_SOURCE_DIR;
+
+// A still tank of a few hundred particles, run for a few steps.
+Scene small_tank(const std::string& name, std::vector<std::string> extra = {}) {
+  std::vector<std::string> sets{"scene.name=" + name, "geometry.dx=0.05",
+                                "geometry.tank_width=1.0", "geometry.tank_height=1.0",
+                                "geometry.water_depth=0.5", "run.end_time=0.01",
+                                "output.snapshot_interval=0",
+                                "probes=[{name = \"floor\", x = 0.5, y = 0.1}]"};
+  sets.insert(sets.end(), extra.begin(), extra.end());
+  return load_scene(kSource + "/cases/still_water_tank.toml", sets);
+}
+
+std::string temp_dir(const std::string& name) {
+  return (fs::path(::testing::TempDir()) / ("slamsph_" + name)).string();
+}
+
+// The (name, unit) rows of the README table that follows the line starting with `intro`.
+std::vector<std::pair<std::string, std::string>> readme_table(const std::string& intro) {
+  std::ifstream in(kSource + "/README.md");
+  std::string line;
+  while (std::getline(in, line) && line.rfind(intro, 0) != 0) {
+  }
+  std::vector<std::pair<std::string, std::string>> rows;
+  const std::regex row(R"(^\| `([^`]+)` \| ([^|]*?) *\|)");
+  bool in_table = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("|", 0) != 0) {
+      if (in_table) break;
+      continue;
+    }
+    in_table = true;
+    std::smatch m;
+    if (std::regex_search(line, m, row)) rows.emplace_back(m[1], m[2]);
+  }
+  return rows;
+}
+
+// Every attribute the declarations name for a run (with or without a body), as a set.
+std::set<std::string> declared_attributes(bool body) {
+  std::set<std::string> names;
+  for (const RunAttribute& a : run_attributes())
+    if (body || a.scope == RunAttribute::Scope::EveryRun) names.insert(a.name);
+  return names;
+}
+
+}  // namespace
+
+TEST(RunRecordLayout, ReadmeListsTheDeclaredSeriesColumns) {
+  std::vector<std::pair<std::string, std::string>> declared;
+  for (const ColumnFamily& f : series_families())
+    for (const ColumnSpec& c : f.columns) declared.emplace_back(c.name, c.unit);
+  EXPECT_EQ(readme_table("Series columns"), declared);
+}
+
+TEST(RunRecordLayout, ReadmeListsTheDeclaredRootAttributes) {
+  std::vector<std::pair<std::string, std::string>> declared;
+  for (const RunAttribute& a : run_attributes()) declared.emplace_back(a.name, a.unit);
+  EXPECT_EQ(readme_table("Root attributes"), declared);
+}
+
+TEST(RunRecordLayout, OptionsHashIsFnv1a64) {
+  // The published FNV-1a 64 values of "" (the offset basis) and "a".
+  EXPECT_EQ(options_hash(""), "cbf29ce484222325");
+  EXPECT_EQ(options_hash("a"), "af63dc4c8601ec8c");
+}
+
+TEST(RunRecordLayout, CaseFileIsRecordedWithoutAnAbsolutePath) {
+  EXPECT_EQ(recorded_case_path("cases/still_water_tank.toml"), "cases/still_water_tank.toml");
+  EXPECT_EQ(recorded_case_path((fs::current_path() / "a" / "b.toml").string()), "a/b.toml");
+  EXPECT_EQ(recorded_case_path("/nowhere/else/b.toml"), fs::current_path() == "/" ? "nowhere/else/b.toml" : "b.toml");
+}
+
+TEST(RunRecordLayout, TankRunWritesTheDeclaredAttributesAndDerivedNumbers) {
+  const Scene scene = small_tank("record_tank", {"output.series_every=2"});
+  RunOptions options;
+  options.out_dir = temp_dir("record_tank");
+  const RunResult r = run_scene(scene, options);
+  ASSERT_TRUE(r.completed) << r.diagnosis;
+  const RunRecord run(r.run_file);
+  const std::vector<std::string> names = run.attribute_names();
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), declared_attributes(false));
+
+  const double c0 = scene.sound_speed();
+  EXPECT_EQ(run.number("sound_speed"), c0);
+  EXPECT_EQ(run.number("tait_b"), scene.fluid.rho0 * c0 * c0 / scene.fluid.gamma);
+  EXPECT_EQ(run.number("first_dt"), Simulation(scene).initial_dt());
+  EXPECT_EQ(run.number("entry_speed"), 0.0);
+  EXPECT_EQ(run.number("contact_delay_s"), 0.0);
+  EXPECT_EQ(run.integer("particles"), static_cast<std::int64_t>(r.particles));
+  EXPECT_FALSE(fs::path(run.text("case_file")).is_absolute());
+  EXPECT_EQ(fs::path(run.text("case_file")).filename(), "still_water_tank.toml");
+  EXPECT_EQ(run.text("resolved_options_hash"), resolved_options_hash(scene));
+
+  // The probes of the case are columns after the seven of every run; rows every 2 steps and
+  // at the end.
+  std::vector<std::string> columns{"time", "dt", "kinetic_energy", "fluid_mass",
+                                   "max_density_deviation", "max_speed", "free_surface_particles"};
+  for (const Probe& p : scene.probes) columns.push_back("probe_" + p.name);
+  EXPECT_EQ(run.series_columns(), columns);
+  EXPECT_EQ(run.series("time").size(), static_cast<std::size_t>(1 + (r.steps + 1) / 2));
+
+  // The scene restored from the run file is the scene that ran.
+  const Scene restored = run.scene();
+  EXPECT_EQ(restored.resolved_options(), scene.resolved_options());
+  EXPECT_EQ(restored.source_path, r.run_file);
+  fs::remove_all(options.out_dir);
+}
+
+TEST(RunRecordLayout, WedgeRunWritesBodyAttributesAndSensorColumns) {
+  // A few steps of the 30 deg entry at a coarse spacing, sensors read linearly so that the
+  // Shepard reading is the one beside them.
+  const Scene scene = load_scene(kSource + "/verification/cases/zhao_faltinsen/wedge_30deg.toml",
+                                 {"scene.name=record_wedge", "geometry.dx=0.04", "run.end_time=0.002",
+                                  "output.snapshot_interval=0", "output.series_every=1",
+                                  "sensors.count=4", "sensors.reading=\"linear\"", "probes=[]"});
+  RunOptions options;
+  options.out_dir = temp_dir("record_wedge");
+  const RunResult r = run_scene(scene, options);
+  ASSERT_TRUE(r.completed) << r.diagnosis;
+  const RunRecord run(r.run_file);
+  const std::vector<std::string> names = run.attribute_names();
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), declared_attributes(true));
+
+  const Simulation sim(scene);
+  std::vector<double> arcs;
+  for (const FaceSensor& f : sim.body()->sensors) arcs.push_back(f.arc);
+  ASSERT_EQ(arcs.size(), 4u);
+  EXPECT_EQ(run.numbers("sensor_arc_lengths"), arcs);
+  EXPECT_EQ(RunFileReader::doubles_attribute(r.run_file, "sensor_arc_lengths"), arcs);
+  EXPECT_EQ(run.number("entry_speed"), scene.entry_speed());
+  EXPECT_EQ(run.number("contact_delay_s"), scene.contact_delay());
+
+  std::vector<std::string> columns{"time", "dt", "kinetic_energy", "fluid_mass",
+                                   "max_density_deviation", "max_speed", "free_surface_particles",
+                                   "body_z", "body_vy", "body_force_x", "body_force_y", "body_theta"};
+  for (int k = 0; k < 4; ++k) {
+    const std::string c = "sensor_" + std::to_string(k);
+    for (const std::string& name : {c, c + "_weight", c + "_shepard"}) columns.push_back(name);
+  }
+  EXPECT_EQ(run.series_columns(), columns);
+  EXPECT_EQ(SeriesLayout(sim).names(), columns);
+  // Constant velocity from contact: the keel is V t below the still surface, to rounding.
+  const std::vector<double> t = run.series("time"), z = run.series("body_z");
+  ASSERT_EQ(t.size(), z.size());
+  for (std::size_t i = 0; i < t.size(); ++i)
+    EXPECT_NEAR(z[i], -scene.motion.velocity * t[i], 1e-12) << "row " << i;
+  fs::remove_all(options.out_dir);
+}
+
+TEST(RunReuse, KeyedOnTheHashOfTheResolvedOptions) {
+  RunOptions options;
+  options.out_dir = temp_dir("reuse");
+  const Scene scene = small_tank("reuse");
+  const RunResult r = run_scene(scene, options);
+  ASSERT_TRUE(r.completed) << r.diagnosis;
+  EXPECT_TRUE(reusable_run_file(r.run_file, scene));
+  // The same case again with one more override that sets what it had: the same resolved options.
+  EXPECT_TRUE(reusable_run_file(r.run_file, small_tank("reuse", {"run.end_time=0.01"})));
+  EXPECT_FALSE(reusable_run_file(r.run_file, small_tank("reuse", {"run.end_time=0.02"})));
+  EXPECT_FALSE(reusable_run_file(r.run_file, small_tank("reuse", {"scheme.cfl=0.09"})));
+  EXPECT_FALSE(reusable_run_file(options.out_dir + "/missing.h5", scene));
+
+  // A failed run of the same scene is not reused: density limit below the hydrostatic start.
+  const Scene failing = small_tank("reuse_failed", {"health.max_density_deviation=1e-9"});
+  const RunResult f = run_scene(failing, options);
+  ASSERT_FALSE(f.completed);
+  EXPECT_EQ(RunRecord(f.run_file).status(), "failed");
+  EXPECT_FALSE(reusable_run_file(f.run_file, failing));
+
+  // A completed file with the same resolved options but no hash (written before the hash was
+  // recorded) is not reused.
+  const std::string old = options.out_dir + "/old.h5";
+  {
+    slamsph::RunFile file(old);
+    file.set_attribute("resolved_options", scene.resolved_options());
+    file.set_status("completed");
+  }
+  EXPECT_FALSE(reusable_run_file(old, scene));
+  fs::remove_all(options.out_dir);
 }

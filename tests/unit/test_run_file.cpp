@@ -1,5 +1,7 @@
-// Unit tests of the HDF5 run file: written through RunFile, read back through RunFileReader.
+// Unit tests of the HDF5 run file: written through RunFile, read back through RunFileReader and
+// RunRecord.
 #include "solver/run_file.hpp"
+#include "solver/run_record.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -18,6 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using slamsph::RunFileError;
 using slamsph::RunFileReader;
+using slamsph::RunRecord;
 using slamsph::SnapshotView;
 
 // The fixture is named RunFile so that the suite is "RunFile"; inside the tests the writer class
@@ -168,6 +171,61 @@ TEST_F(RunFile, StringDoubleAndIntAttributes) {
 
   EXPECT_THROW(RunFileReader::double_attribute(path, "scene_name"), RunFileError);
   EXPECT_THROW(RunFileReader::string_attribute(path, "threads"), RunFileError);
+}
+
+TEST_F(RunFile, NumericListAttributeIsAFloat64Array) {
+  const std::string path = file("run.h5");
+  const std::vector<double> arcs{0.0, 0.0123456789012345678, 1.0 / 3.0, -2.5e-310};
+  {
+    slamsph::RunFile run(path);
+    run.set_attribute("sensor_arc_lengths", arcs);
+    run.set_attribute("none", std::vector<double>{});
+    run.set_attribute("one", 0.5);
+  }
+  EXPECT_EQ(RunFileReader::doubles_attribute(path, "sensor_arc_lengths"), arcs);
+  EXPECT_EQ(root_attribute_type(path, "sensor_arc_lengths"),
+            std::make_pair(H5T_FLOAT, std::size_t{8}));
+  const RunRecord run(path);
+  EXPECT_EQ(run.numbers("sensor_arc_lengths"), arcs);
+  EXPECT_TRUE(run.numbers("none").empty());
+  EXPECT_EQ(run.numbers("one"), std::vector<double>{0.5});  // a single value is a list of one
+  EXPECT_THROW(run.number("sensor_arc_lengths"), RunFileError);  // four values, not one
+  EXPECT_THROW(run.numbers("status"), RunFileError);
+}
+
+TEST_F(RunFile, RunRecordReadsTypedAttributesAndColumnsInOrder) {
+  const std::string path = file("run.h5");
+  {
+    slamsph::RunFile run(path);
+    run.set_attribute("scene_name", std::string("tank"));
+    run.set_attribute("threads", static_cast<std::int64_t>(3));
+    run.set_attribute("sound_speed", 14.5);
+    run.define_series({"time", "dt", "a_last_by_name"});
+    run.append_series({0.0, 1e-3, 7.0});
+    run.set_status("completed");
+  }
+  const RunRecord run(path);
+  EXPECT_EQ(run.path(), path);
+  // In the order they were set; set_status writes status and diagnosis again, last.
+  EXPECT_EQ(run.attribute_names(),
+            (std::vector<std::string>{"scene_name", "threads", "sound_speed", "status", "diagnosis"}));
+  EXPECT_TRUE(run.has_attribute("threads"));
+  EXPECT_FALSE(run.has_attribute("steps"));
+  EXPECT_EQ(run.status(), "completed");
+  EXPECT_EQ(run.text("scene_name"), "tank");
+  EXPECT_EQ(run.integer("threads"), 3);
+  EXPECT_EQ(run.number("threads"), 3.0);
+  EXPECT_EQ(run.number("sound_speed"), 14.5);
+  EXPECT_THROW(run.integer("sound_speed"), RunFileError);
+  EXPECT_THROW(run.text("threads"), RunFileError);
+  EXPECT_THROW(run.number("steps"), RunFileError);
+  EXPECT_EQ(run.series_columns(), (std::vector<std::string>{"time", "dt", "a_last_by_name"}));
+  EXPECT_TRUE(run.has_series("dt"));
+  EXPECT_FALSE(run.has_series("body_z"));
+  EXPECT_EQ(run.series("a_last_by_name"), std::vector<double>{7.0});
+  EXPECT_TRUE(run.snapshot_groups().empty());
+  EXPECT_THROW(run.scene(), RunFileError);  // no resolved_options
+  EXPECT_THROW(RunRecord(file("missing.h5")), RunFileError);
 }
 
 TEST_F(RunFile, SettingAnAttributeTwiceOverwritesIt) {

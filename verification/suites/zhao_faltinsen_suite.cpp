@@ -59,10 +59,7 @@ WedgeSensorData read_wedge_sensor_data(const std::string& run_file, double beta,
   d.beta = beta;
   d.V = V;
   d.rho0 = rho0;
-  std::stringstream arcs(RunFileReader::string_attribute(run_file, "sensor_arc_lengths"));
-  std::string token;
-  while (std::getline(arcs, token, ','))
-    if (!token.empty()) d.arc.push_back(std::stod(token));
+  d.arc = RunFileReader::doubles_attribute(run_file, "sensor_arc_lengths");
   d.time = RunFileReader::series(run_file, "time");
   d.body_z = RunFileReader::series(run_file, "body_z");
   d.force_y = RunFileReader::series(run_file, "body_force_y");
