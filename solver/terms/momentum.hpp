@@ -1,5 +1,5 @@
 #pragma once
-// Momentum, thesis (3.35) in the dimensionally consistent form (DESIGN.md):
+// Momentum, thesis (3.35) in the dimensionally consistent form (docs/scheme.md):
 //   du_i/dt = -(psi_i / rho_i) sum_j (p_i / psi_i^2 + p_j / psi_j^2) grad_i W_ij
 //             + K nu sum_j Pi_ij grad_i W_ij V_j + g,                K = 2 (n + 2) = 8 in 2-D
 // with (3.36) Pi_ij = (u_j - u_i) . (r_j - r_i) / |r_j - r_i|^2 = (u_i - u_j) . r_ij / |r_ij|^2.
