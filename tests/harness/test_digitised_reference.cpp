@@ -1,6 +1,6 @@
 // The digitised Zhao & Faltinsen (1993) similarity curves, found through the reference search
-// path (SLAMSPH_REFERENCE_PATH; .ci/run points it at ../shared/reference/digitised). The curves
-// are not part of the repository: without them these tests skip.
+// path (SLAMSPH_REFERENCE_PATH, which .ci/run sets where the machine holds them). The curves are
+// not part of the repository: without them these tests skip.
 #include "verification/references/interpolation.hpp"
 #include "verification/metrics/norms.hpp"
 #include "verification/references/reference_curve.hpp"
