@@ -1,4 +1,4 @@
-// Derivative convergence suite (verification/suites/convergence_suite.cpp) against
+// Derivative convergence suite (verification/suites/convergence/) against
 // verification/cases/convergence/metrics.toml: every verdict must pass, per lattice and operator;
 // and a few values checked here directly, with the tolerances of the same metrics file.
 #include <boost/test/data/monomorphic.hpp>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "verification/metrics/metric_book.hpp"
-#include "verification/suites/convergence_suite.hpp"
+#include "verification/suites/convergence/convergence_suite.hpp"
 #include "verification_test_support.hpp"
 
 namespace bdata = boost::unit_test::data;

@@ -1,4 +1,4 @@
-// Kernel normalisation suite (verification/suites/kernel_suite.cpp) against
+// Kernel normalisation suite (verification/suites/kernels/) against
 // verification/cases/kernels/metrics.toml: every verdict must pass, per kernel; and two values
 // checked here directly, with the tolerances of the same metrics file.
 #include <boost/test/data/monomorphic.hpp>
@@ -11,7 +11,7 @@
 
 #include "solver/kernel.hpp"
 #include "verification/metrics/metric_book.hpp"
-#include "verification/suites/kernel_suite.hpp"
+#include "verification/suites/kernels/kernel_suite.hpp"
 #include "verification_test_support.hpp"
 
 namespace bdata = boost::unit_test::data;

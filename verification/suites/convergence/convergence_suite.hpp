@@ -2,9 +2,11 @@
 // Derivative convergence suite: SPH interpolation and gradients of smooth fields on refined
 // lattices at fixed h/dx, uniform and randomly perturbed (fixed seed), plain and with the kernel
 // gradient correction (3.37-3.38), and the solver's own continuity (3.34) and momentum pressure
-// (3.35) terms on prescribed smooth fields. Observed orders come from least-squares fits of
-// log(error) on log(dx); every order, level and floor is judged against
-// verification/cases/convergence/metrics.toml (theory: Quinlan, Basa & Lastiwka 2006).
+// (3.35) terms on prescribed smooth fields; observed orders from least-squares fits of log(error)
+// on log(dx), judged against verification/cases/convergence/metrics.toml. Method:
+// verification/cases/convergence/README.md. The pieces: plan (which lattices, kernels and
+// operators), fields (the exact solutions), measure (particles -> error norms), series (levels ->
+// orders), judge (numbers -> verdicts), figures.
 #include <filesystem>
 #include <string>
 #include <vector>
