@@ -1,4 +1,5 @@
-// slamsph command line: `slamsph run CASE.toml [--set key=value ...] [--out DIR] [--threads N]`.
+// slamsph command line: `slamsph run CASE.toml [--set key=value ...] [--out DIR] [--threads N]`;
+// `slamsph keys` lists the keys a case file may hold.
 // Exit status: 0 completed, 1 the run stopped with a diagnosis (its run file says "failed") or an
 // error no check foresaw (a message; a run file already begun may still say "running"), 2 bad input
 // (nothing written).
@@ -85,6 +86,24 @@ int run_command(const std::string& case_file, const std::vector<std::string>& se
   }
 }
 
+// `slamsph keys`: every key a case file may hold, with its default and a line on what it means.
+int keys_command() {
+  const std::vector<slamsph::CaseKey> keys = slamsph::case_keys();
+  const auto shown = [](const slamsph::CaseKey& k) {
+    return k.required ? std::string("(required)") : k.literal ? k.default_value : "(" + k.default_value + ")";
+  };
+  std::size_t key_width = 0, default_width = 0;
+  for (const auto& k : keys) {
+    key_width = std::max(key_width, k.key.size());
+    default_width = std::max(default_width, shown(k).size());
+  }
+  for (const auto& k : keys)
+    std::cout << std::left << std::setw(static_cast<int>(key_width)) << k.key << "  "
+              << std::setw(static_cast<int>(default_width)) << shown(k) << "  "
+              << (k.wedge_only ? "kind = \"wedge\" only: " : "") << k.doc << "\n";
+  return 0;
+}
+
 #ifdef SLAMSPH_HAVE_VERIFICATION
 // Renders the results files that the verification suites wrote (ctest writes them under the
 // build's results/ directory) into Markdown and HTML reports with plots.
@@ -162,6 +181,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 4096));
   run->add_flag("--quiet", quiet, "No progress lines");
 
+  auto* keys = app.add_subcommand("keys", "List every case-file key with its default and meaning");
+
 #ifdef SLAMSPH_HAVE_VERIFICATION
   auto* report = app.add_subcommand("report", "Write Markdown/HTML reports with plots from suite results");
   std::vector<std::string> suites;
@@ -178,6 +199,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (*run) return run_command(case_file, sets, out, threads, quiet);
+  if (*keys) return keys_command();
 #ifdef SLAMSPH_HAVE_VERIFICATION
   if (*report) return report_command(suites, results_dir, reports_dir);
 #endif

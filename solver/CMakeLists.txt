@@ -1,8 +1,16 @@
+# The TOML reading layer (toml_*.cpp) that case files, case metrics and suite results share; the
+# verification library links it without linking the solver.
+file(GLOB SLAMSPH_TOML_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/toml_*.cpp)
+add_library(slamsph_toml STATIC ${SLAMSPH_TOML_SOURCES})
+target_include_directories(slamsph_toml PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(slamsph_toml PUBLIC toml11::toml11 PRIVATE slamsph_warnings slamsph_tuning)
+
 # The WCSPH core. It knows nothing of verification or reference data.
 file(GLOB SLAMSPH_SOLVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM SLAMSPH_SOLVER_SOURCES ${SLAMSPH_TOML_SOURCES})
 add_library(slamsph_solver STATIC ${SLAMSPH_SOLVER_SOURCES} ${SLAMSPH_VERSION_SOURCE})
 add_dependencies(slamsph_solver slamsph_code_version)
 target_include_directories(slamsph_solver PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(slamsph_solver
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX slamsph_tuning
-  PRIVATE slamsph_warnings toml11::toml11 fmt::fmt hdf5::hdf5)
+  PRIVATE slamsph_warnings slamsph_toml fmt::fmt hdf5::hdf5)

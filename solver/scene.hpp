@@ -192,23 +192,34 @@ struct Scene {
   BodyMotion motion;    // kind == Wedge only
   SensorLine sensors;   // kind == Wedge only
 
+  // One-line forwards to resolve() (solver/scene_physics.hpp), kept while other code calls them;
+  // callers should take the numbers from resolve() itself, and these go once none is left.
   double smoothing_length() const;  // h = h_over_dx * dx
   double sound_speed() const;       // c0, resolved from the default rule when 0
   // Seconds from the start of the run to the keel's first contact with the still surface (0 for
   // a tank); output times are measured from that contact.
   double contact_delay() const;
-  // Keel position across the tank, with the default (centre) resolved.
-  double wedge_keel_x() const { return wedge.keel_x >= 0.0 ? wedge.keel_x : 0.5 * tank.width; }
+  double wedge_keel_x() const;  // keel position across the tank, the centre by default
   // The wedge's speed when its keel meets the still surface (0 for a tank): V, or after the drop.
   double entry_speed() const;
-  // What a run of this scene can do but a careful user would want to hear about before it starts:
-  // c0 below the thesis's ten times the body's entry speed (after (3.33)), fewer wall layers than
-  // the kernel's support. Empty when there is nothing to say.
+  // What a run of this scene can do but a careful user would want to hear about before it starts.
   std::vector<std::string> advisories() const;
   // Every option after defaults and overrides, as "key = value" lines in TOML syntax, in a fixed
   // order; this is what the run file records as the resolved options.
   std::string resolved_options() const;
 };
+
+// One key of the case schema, as `slamsph keys` lists it.
+struct CaseKey {
+  std::string key;            // dotted: "geometry.dx"; "probes[].x" for a field of [[probes]]
+  std::string default_value;  // TOML text of the default, or the rule in words (literal false)
+  bool literal = true;        // default_value is TOML that reads back to the default
+  bool required = false;      // a case file must give it
+  bool wedge_only = false;    // only in a scene of kind = "wedge"
+  std::string doc;            // one line: what it is, and the values it takes
+};
+// Every key of the case schema, in the order of the resolved options.
+std::vector<CaseKey> case_keys();
 
 // Reads a case file and applies "key=value" overrides (dotted keys, TOML values). Throws SceneError
 // for a missing file, a syntax error, an unknown key, a wrong type or an out-of-range value.

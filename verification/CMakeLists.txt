@@ -1,6 +1,6 @@
 # The verification layer's library: reference curves and their search path, interpolation, error
 # norms, convergence fits, Richardson/GCI, verdicts, case metrics and closed-form wedge theory.
-# It needs nothing from solver/ and must not link or include it.
+# Of solver/ it links only the TOML reading layer (slamsph_toml), never the solver itself.
 # One folder a concept: metrics/ (norms, convergence, verdicts, the metric book), references/
 # (curves, their search path, interpolation), theory/ (Wagner, MLM, momentum theory) and report/
 # (the results model, figures, Markdown, HTML). The suites (suites/) are a library of their own.
@@ -20,4 +20,4 @@ target_compile_definitions(slamsph_verification PRIVATE
   SLAMSPH_REFERENCE_DATA_DIR="${SLAMSPH_VERIFICATION_REPO_ROOT}/reference_data")
 target_link_libraries(slamsph_verification
   PUBLIC slamsph_tuning
-  PRIVATE slamsph_warnings GSL::gsl fmt::fmt toml11::toml11)
+  PRIVATE slamsph_warnings GSL::gsl fmt::fmt slamsph_toml)

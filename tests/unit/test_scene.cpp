@@ -425,8 +425,8 @@ TEST(Scene, ResolvedOptionsRoundTripAwkwardNumbers) {
   const Scene b = parse_scene(a.resolved_options(), "resolved");
   expect_same(a, b);
   EXPECT_EQ(b.fluid.c0, 10.0);
-  // Off, the density diffusion is left out, so that older run files' options compare equal.
-  EXPECT_EQ(a.resolved_options().find("density_diffusion"), std::string::npos);
+  // Off, the density diffusion is written like every other key.
+  EXPECT_NE(a.resolved_options().find("\ndensity_diffusion = 0.0\n"), std::string::npos);
 }
 
 TEST(Scene, AdvisoriesForSpeedOfSoundAndWallLayers) {

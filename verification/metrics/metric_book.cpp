@@ -1,122 +1,103 @@
 #include "verification/metrics/metric_book.hpp"
 
 #include <fmt/format.h>
-#include <toml.hpp>
 
-#include <cmath>
-#include <fstream>
-#include <set>
-#include <sstream>
 #include <stdexcept>
+
+#include "solver/toml_reader.hpp"
 
 namespace slamsph::verification {
 namespace {
 
-[[noreturn]] void fail(const std::string& source, const std::string& what) {
-  throw std::runtime_error(fmt::format("case metrics {}: {}", source, what));
+using toml_reader::InputError;
+using toml_reader::Range;
+using toml_reader::Section;
+
+const Range<double> kAnyFinite{[](double) { return true; }, "a finite number"};
+const Range<double> kTolerance{[](double x) { return x >= 0.0; }, "a non-negative number"};
+
+std::vector<std::string> comparison_names() {
+  std::vector<std::string> names;
+  for (const Comparison c : {Comparison::LessEqual, Comparison::GreaterEqual, Comparison::AbsWithin,
+                             Comparison::RelWithin})
+    names.push_back(to_string(c));
+  return names;
+}
+
+// A key the table must give: whether it was read; an absent one is reported missing (an invalid
+// one its reader has reported).
+bool given(Section& t, const char* key, bool read, const std::string& takes) {
+  if (!read && !t.find(key)) t.missing(key, takes);
+  return read;
+}
+
+bool blank(const std::string& s) { return s.find_first_not_of(" \t\n\r") == std::string::npos; }
+
+// The keys of one [[metric]] table; false when one of them is missing or invalid (recorded).
+bool read_metric(Section& t, MetricSpec& spec) {
+  static const std::vector<std::string> names = comparison_names();
+  bool ok = given(t, "name", t.string("name", spec.name), "a non-empty string naming the metric");
+  if (ok && spec.name.empty()) {
+    t.fail("name", "expected a non-empty string naming the metric, got \"\"");
+    ok = false;
+  }
+  if (ok) t.context(fmt::format("metric '{}' (line {})", spec.name, t.line()));
+  std::size_t cmp = 0;
+  if (given(t, "comparison", t.choice("comparison", cmp, "comparison", names),
+            "one of " + toml_reader::join(names)))
+    spec.comparison = *comparison_from_string(names[cmp]);
+  else
+    ok = false;
+  ok &= given(t, "tolerance", t.number("tolerance", spec.tolerance, kTolerance), kTolerance.expected);
+  double expected = 0.0;
+  if (t.number("expected", expected, kAnyFinite))
+    spec.expected = expected;
+  else if (t.find("expected"))
+    ok = false;
+  const char* why = "a reason: every tolerance must say why it is what it is";
+  if (!given(t, "reason", t.string("reason", spec.reason), why)) return false;
+  if (blank(spec.reason)) {
+    t.fail("reason", std::string("expected ") + why + ", got a blank string");
+    return false;
+  }
+  return ok;
+}
+
+// The relation of the comparison to `expected`: the within forms need it, the bounds reject it.
+void check_expected(Section& t, const MetricSpec& spec) {
+  const std::string cmp = to_string(spec.comparison);
+  const bool within = spec.comparison == Comparison::AbsWithin || spec.comparison == Comparison::RelWithin;
+  if (within && !spec.expected)
+    t.fail("expected", fmt::format("comparison '{}' needs 'expected'", cmp));
+  if (!within && spec.expected)
+    t.fail("expected", fmt::format("'expected' has no meaning for comparison '{}' (the tolerance is "
+                                   "the bound)", cmp));
+  if (spec.comparison == Comparison::RelWithin && spec.expected && *spec.expected == 0.0)
+    t.fail("expected", "rel_within needs a nonzero expected value");
 }
 
 CaseMetrics from_toml(const toml::value& root, const std::string& source) {
-  if (!root.is_table()) fail(source, "top level is not a table");
+  toml_reader::Loader L(source);
+  Section doc(L, "", &root);
   CaseMetrics metrics;
   metrics.source_path = source;
-  for (const auto& [key, value] : root.as_table())
-    if (key != "metric")
-      fail(source, fmt::format("unknown top-level key '{}' (line {}); only [[metric]] tables are "
-                               "allowed",
-                               key, value.location().line()));
-  if (!root.contains("metric")) fail(source, "no [[metric]] tables");
-  const toml::value& list = root.at("metric");
-  if (!list.is_array()) fail(source, "'metric' must be an array of tables ([[metric]])");
-
-  static const std::set<std::string> known = {"name", "comparison", "tolerance", "expected",
-                                              "reason"};
-  std::size_t index = 0;
-  for (const toml::value& entry : list.as_array()) {
-    ++index;
-    const auto line = entry.location().line();
-    if (!entry.is_table())
-      fail(source, fmt::format("metric #{} (line {}) is not a table", index, line));
-    const auto& table = entry.as_table();
-
-    std::string name;
-    const auto name_it = table.find("name");
-    if (name_it == table.end() || !name_it->second.is_string() ||
-        name_it->second.as_string().str.empty())
-      fail(source, fmt::format("metric #{} (line {}): 'name' must be a non-empty string", index, line));
-    name = name_it->second.as_string().str;
-    const std::string where = fmt::format("metric '{}' (line {})", name, line);
-
-    for (const auto& [key, value] : table)
-      if (known.count(key) == 0)
-        fail(source, fmt::format("{}: unknown key '{}' (line {}); allowed: name, comparison, "
-                                 "tolerance, expected, reason",
-                                 where, key, value.location().line()));
-
-    const auto number = [&](const char* key) -> std::optional<double> {
-      const auto it = table.find(key);
-      if (it == table.end()) return std::nullopt;
-      double v = 0.0;
-      if (it->second.is_floating()) v = it->second.as_floating();
-      else if (it->second.is_integer()) v = static_cast<double>(it->second.as_integer());
-      else fail(source, fmt::format("{}: '{}' must be a number", where, key));
-      if (!std::isfinite(v)) fail(source, fmt::format("{}: '{}' must be finite", where, key));
-      return v;
-    };
-    const auto text = [&](const char* key) -> std::optional<std::string> {
-      const auto it = table.find(key);
-      if (it == table.end()) return std::nullopt;
-      if (!it->second.is_string()) fail(source, fmt::format("{}: '{}' must be a string", where, key));
-      return it->second.as_string().str;
-    };
-
+  std::vector<Section> entries = doc.tables("metric");
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    Section& t = entries[i];
+    t.context(fmt::format("metric #{} (line {})", i + 1, t.line()));
     MetricSpec spec;
-    spec.name = name;
-    spec.source = fmt::format("{}:{}", source, line);
-
-    const auto comparison = text("comparison");
-    if (!comparison)
-      fail(source, fmt::format("{}: missing 'comparison' (\"<=\", \">=\", \"abs_within\" or "
-                               "\"rel_within\")",
-                               where));
-    const auto cmp = comparison_from_string(*comparison);
-    if (!cmp)
-      fail(source, fmt::format("{}: unknown comparison '{}' (\"<=\", \">=\", \"abs_within\" or "
-                               "\"rel_within\")",
-                               where, *comparison));
-    spec.comparison = *cmp;
-
-    const auto tolerance = number("tolerance");
-    if (!tolerance) fail(source, fmt::format("{}: missing 'tolerance'", where));
-    if (*tolerance < 0.0)
-      fail(source, fmt::format("{}: tolerance must be non-negative, got {}", where, *tolerance));
-    spec.tolerance = *tolerance;
-
-    spec.expected = number("expected");
-    const bool within = spec.comparison == Comparison::AbsWithin ||
-                        spec.comparison == Comparison::RelWithin;
-    if (within && !spec.expected)
-      fail(source, fmt::format("{}: comparison '{}' needs 'expected'", where, *comparison));
-    if (!within && spec.expected)
-      fail(source, fmt::format("{}: 'expected' has no meaning for comparison '{}' (the tolerance "
-                               "is the bound)",
-                               where, *comparison));
-    if (spec.comparison == Comparison::RelWithin && *spec.expected == 0.0)
-      fail(source, fmt::format("{}: rel_within needs a nonzero expected value", where));
-
-    const auto reason = text("reason");
-    if (!reason || reason->find_first_not_of(" \t\n\r") == std::string::npos)
-      fail(source, fmt::format("{}: missing 'reason': every tolerance must say why it is what it is",
-                               where));
-    spec.reason = *reason;
-
-    if (metrics.by_name.count(name))
-      fail(source, fmt::format("{}: duplicate metric name (first at {})", where,
-                               metrics.by_name.at(name).source));
-    metrics.order.push_back(name);
-    metrics.by_name.emplace(name, std::move(spec));
+    spec.source = fmt::format("{}:{}", source, t.line());
+    if (!read_metric(t, spec)) continue;
+    check_expected(t, spec);
+    if (metrics.by_name.count(spec.name)) {
+      t.fail("name", fmt::format("duplicate metric name (first at {})", metrics.by_name.at(spec.name).source));
+      continue;
+    }
+    metrics.order.push_back(spec.name);
+    metrics.by_name.emplace(spec.name, std::move(spec));
   }
-  if (metrics.by_name.empty()) fail(source, "no [[metric]] tables");
+  L.finish(root);
+  if (metrics.by_name.empty()) throw InputError(source, "", "no [[metric]] tables");
   return metrics;
 }
 
@@ -130,22 +111,13 @@ const MetricSpec& CaseMetrics::at(const std::string& name) const {
 }
 
 CaseMetrics parse_case_metrics(const std::string& toml_text, const std::string& source_name) {
-  std::istringstream in(toml_text);
-  toml::value root;
-  try {
-    root = toml::parse(in, source_name);
-  } catch (const toml::exception& e) {
-    fail(source_name, fmt::format("TOML error: {}", e.what()));
-  }
-  return from_toml(root, source_name);
+  return from_toml(toml_reader::parse(toml_text, source_name), source_name);
 }
 
 CaseMetrics load_case_metrics(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path.string(), "cannot open for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_case_metrics(text.str(), path.string());
+  const auto text = toml_reader::read_text_file(path.string());
+  if (!text) throw InputError(path.string(), "", "cannot open for reading");
+  return parse_case_metrics(*text, path.string());
 }
 
 Verdict evaluate(const MetricSpec& spec, double value, const std::string& case_name) {

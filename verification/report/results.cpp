@@ -1,7 +1,7 @@
 #include "verification/report/results.hpp"
 
 #include <fmt/format.h>
-#include <toml.hpp>
+#include "solver/toml_reader.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -265,180 +265,89 @@ std::string to_toml(const SuiteResults& r) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// TOML reading
+// TOML reading (through the TOML reading layer). Keys this build does not know are passed over,
+// so that a results file written by a newer build still renders.
 
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+using toml_reader::Section;
 
-  [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error(fmt::format("suite results {}: {}", source_, what));
-  }
+// A key the table must give: absent, it is reported missing.
+void need_string(Section& t, const char* key, std::string& out) {
+  if (!t.string(key, out) && !t.find(key)) t.missing(key, "a string");
+}
+void need_number(Section& t, const char* key, double& out) {
+  if (!t.any_number(key, out) && !t.find(key)) t.missing(key, "a number");
+}
+void need_boolean(Section& t, const char* key, bool& out) {
+  if (!t.boolean(key, out) && !t.find(key)) t.missing(key, "true or false");
+}
 
-  static std::string at(const std::string& where, const std::string& key) {
-    return where.empty() ? key : where + "." + key;
-  }
+// Names an item of an array of tables by its line in messages.
+void at_line(const Section& t) { t.context(fmt::format("at line {}", t.line())); }
 
-  const toml::value* find(const toml::value& table, const std::string& key) const {
-    const auto& t = table.as_table();
-    const auto it = t.find(key);
-    return it == t.end() ? nullptr : &it->second;
-  }
-  const toml::value& need(const toml::value& table, const std::string& key,
-                          const std::string& where) const {
-    const toml::value* v = find(table, key);
-    if (!v) fail(fmt::format("missing '{}'", at(where, key)));
-    return *v;
-  }
-  std::string line_of(const toml::value& v) const {
-    return fmt::format(" (line {})", v.location().line());
-  }
+Verdict read_verdict(Section& t) {
+  at_line(t);
+  Verdict v;
+  need_string(t, "case", v.case_name);
+  need_string(t, "metric", v.metric);
+  need_number(t, "value", v.value);
+  need_number(t, "tolerance", v.tolerance);
+  need_string(t, "comparison", v.comparison);
+  double expected = 0.0;
+  if (t.any_number("expected", expected)) v.expected = expected;
+  need_string(t, "reason", v.reason);
+  need_boolean(t, "passed", v.passed);
+  need_string(t, "detail", v.detail);
+  return v;
+}
 
-  std::string as_string(const toml::value& v, const std::string& name) const {
-    if (!v.is_string()) fail(fmt::format("'{}'{} must be a string", name, line_of(v)));
-    return v.as_string().str;
+Figure read_figure(Section& t) {
+  at_line(t);
+  Figure f;
+  need_string(t, "name", f.name);
+  need_string(t, "title", f.title);
+  need_string(t, "xlabel", f.xlabel);
+  need_string(t, "ylabel", f.ylabel);
+  need_boolean(t, "logx", f.logx);
+  need_boolean(t, "logy", f.logy);
+  need_string(t, "caption", f.caption);
+  for (Section& st : t.tables("series")) {
+    at_line(st);
+    Series s;
+    need_string(st, "label", s.label);
+    need_string(st, "style", s.style);
+    st.numbers("x", s.x);
+    st.numbers("y", s.y);
+    f.series.push_back(std::move(s));
   }
-  double as_double(const toml::value& v, const std::string& name) const {
-    if (v.is_floating()) return v.as_floating();
-    if (v.is_integer()) return static_cast<double>(v.as_integer());
-    fail(fmt::format("'{}'{} must be a number", name, line_of(v)));
-  }
-  bool as_bool(const toml::value& v, const std::string& name) const {
-    if (!v.is_boolean()) fail(fmt::format("'{}'{} must be true or false", name, line_of(v)));
-    return v.as_boolean();
-  }
-  const toml::array& as_array(const toml::value& v, const std::string& name) const {
-    if (!v.is_array()) fail(fmt::format("'{}'{} must be an array", name, line_of(v)));
-    return v.as_array();
-  }
+  return f;
+}
 
-  std::string string(const toml::value& t, const std::string& key, const std::string& where) const {
-    return as_string(need(t, key, where), at(where, key));
-  }
-  double number(const toml::value& t, const std::string& key, const std::string& where) const {
-    return as_double(need(t, key, where), at(where, key));
-  }
-  bool boolean(const toml::value& t, const std::string& key, const std::string& where) const {
-    return as_bool(need(t, key, where), at(where, key));
-  }
-  std::vector<std::string> strings(const toml::value& t, const std::string& key,
-                                   const std::string& where) const {
-    std::vector<std::string> out;
-    const toml::value* v = find(t, key);
-    if (!v) return out;
-    const auto& list = as_array(*v, at(where, key));
-    for (std::size_t i = 0; i < list.size(); ++i)
-      out.push_back(as_string(list[i], fmt::format("{}[{}]", at(where, key), i)));
-    return out;
-  }
-  std::vector<double> numbers(const toml::value& t, const std::string& key,
-                              const std::string& where) const {
-    std::vector<double> out;
-    const toml::value* v = find(t, key);
-    if (!v) return out;
-    const auto& list = as_array(*v, at(where, key));
-    out.reserve(list.size());
-    for (std::size_t i = 0; i < list.size(); ++i)
-      out.push_back(as_double(list[i], fmt::format("{}[{}]", at(where, key), i)));
-    return out;
-  }
-  // An array of tables ([[key]]); empty when absent.
-  std::vector<const toml::value*> tables(const toml::value& t, const std::string& key,
-                                         const std::string& where) const {
-    std::vector<const toml::value*> out;
-    const toml::value* v = find(t, key);
-    if (!v) return out;
-    const auto& list = as_array(*v, at(where, key));
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      if (!list[i].is_table())
-        fail(fmt::format("'{}[{}]'{} must be a table ([[{}]])", at(where, key), i,
-                         line_of(list[i]), key));
-      out.push_back(&list[i]);
-    }
-    return out;
-  }
-
- private:
-  std::string source_;
-};
-
-SuiteResults from_toml(const toml::value& root, const Reader& rd) {
-  if (!root.is_table()) rd.fail("top level is not a table");
-  if (const toml::value* version = rd.find(root, "format_version")) {
+SuiteResults from_toml(const toml::value& root, const std::string& source) {
+  toml_reader::Loader L(source);
+  Section doc(L, "", &root);
+  if (const toml::value* version = doc.find("format_version")) {
     if (!version->is_integer() || version->as_integer() != 1)
-      rd.fail(fmt::format("unsupported format_version{} (this build reads version 1)",
-                          rd.line_of(*version)));
+      doc.fail("format_version", fmt::format("unsupported format_version at line {} (this build "
+                                             "reads version 1)",
+                                             version->location().line()));
   }
   SuiteResults r;
-  r.suite = rd.string(root, "suite", "");
-  r.title = rd.string(root, "title", "");
-  r.code_version = rd.string(root, "code_version", "");
-  r.wall_seconds = rd.number(root, "wall_seconds", "");
-  r.notes = rd.strings(root, "notes", "");
-
-  const auto verdicts = rd.tables(root, "verdict", "");
-  for (std::size_t i = 0; i < verdicts.size(); ++i) {
-    const toml::value& t = *verdicts[i];
-    const std::string where = fmt::format("verdict[{}]{}", i, rd.line_of(t));
-    Verdict v;
-    v.case_name = rd.string(t, "case", where);
-    v.metric = rd.string(t, "metric", where);
-    v.value = rd.number(t, "value", where);
-    v.tolerance = rd.number(t, "tolerance", where);
-    v.comparison = rd.string(t, "comparison", where);
-    if (const toml::value* e = rd.find(t, "expected")) v.expected = rd.as_double(*e, where + ".expected");
-    v.reason = rd.string(t, "reason", where);
-    v.passed = rd.boolean(t, "passed", where);
-    v.detail = rd.string(t, "detail", where);
-    r.verdicts.push_back(std::move(v));
-  }
-
-  const auto figures = rd.tables(root, "figure", "");
-  for (std::size_t i = 0; i < figures.size(); ++i) {
-    const toml::value& t = *figures[i];
-    const std::string where = fmt::format("figure[{}]{}", i, rd.line_of(t));
-    Figure f;
-    f.name = rd.string(t, "name", where);
-    f.title = rd.string(t, "title", where);
-    f.xlabel = rd.string(t, "xlabel", where);
-    f.ylabel = rd.string(t, "ylabel", where);
-    f.logx = rd.boolean(t, "logx", where);
-    f.logy = rd.boolean(t, "logy", where);
-    f.caption = rd.string(t, "caption", where);
-    const auto series = rd.tables(t, "series", where);
-    for (std::size_t j = 0; j < series.size(); ++j) {
-      const toml::value& st = *series[j];
-      const std::string swhere = fmt::format("{}.series[{}]{}", where, j, rd.line_of(st));
-      Series s;
-      s.label = rd.string(st, "label", swhere);
-      s.style = rd.string(st, "style", swhere);
-      s.x = rd.numbers(st, "x", swhere);
-      s.y = rd.numbers(st, "y", swhere);
-      f.series.push_back(std::move(s));
-    }
-    r.figures.push_back(std::move(f));
-  }
-
-  const auto tables = rd.tables(root, "table", "");
-  for (std::size_t i = 0; i < tables.size(); ++i) {
-    const toml::value& t = *tables[i];
-    const std::string where = fmt::format("table[{}]{}", i, rd.line_of(t));
+  need_string(doc, "suite", r.suite);
+  need_string(doc, "title", r.title);
+  need_string(doc, "code_version", r.code_version);
+  need_number(doc, "wall_seconds", r.wall_seconds);
+  doc.strings("notes", r.notes);
+  for (Section& t : doc.tables("verdict")) r.verdicts.push_back(read_verdict(t));
+  for (Section& t : doc.tables("figure")) r.figures.push_back(read_figure(t));
+  for (Section& t : doc.tables("table")) {
+    at_line(t);
     Table tb;
-    tb.title = rd.string(t, "title", where);
-    tb.header = rd.strings(t, "header", where);
-    if (const toml::value* rows = rd.find(t, "rows")) {
-      const auto& list = rd.as_array(*rows, where + ".rows");
-      for (std::size_t j = 0; j < list.size(); ++j) {
-        const std::string rname = fmt::format("{}.rows[{}]", where, j);
-        const auto& cells = rd.as_array(list[j], rname);
-        std::vector<std::string> row;
-        for (std::size_t k = 0; k < cells.size(); ++k)
-          row.push_back(rd.as_string(cells[k], fmt::format("{}[{}]", rname, k)));
-        tb.rows.push_back(std::move(row));
-      }
-    }
+    need_string(t, "title", tb.title);
+    t.strings("header", tb.header);
+    t.string_rows("rows", tb.rows);
     r.tables.push_back(std::move(tb));
   }
+  L.finish_values();
   return r;
 }
 
@@ -1066,15 +975,9 @@ std::filesystem::path write_suite_results(const SuiteResults& results,
 
 SuiteResults read_suite_results(const std::filesystem::path& file) {
   const std::string source = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("suite results {}: cannot open for reading", source));
-  toml::value root;
-  try {
-    root = toml::parse(in, source);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(fmt::format("suite results {}: not valid TOML: {}", source, e.what()));
-  }
-  return from_toml(root, Reader(source));
+  const auto text = toml_reader::read_text_file(source);
+  if (!text) throw toml_reader::InputError(source, "", "cannot open for reading");
+  return from_toml(toml_reader::parse(*text, source), source);
 }
 
 void write_report(const SuiteResults& results, const std::filesystem::path& out_dir) {

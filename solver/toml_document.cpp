@@ -1,0 +1,133 @@
+// Documents of the TOML reading layer: parsing with one-line syntax errors, reading a file, and
+// writing "key=value" overrides into a parsed document.
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "solver/toml_reader.hpp"
+
+namespace slamsph::toml_reader {
+namespace {
+
+struct KeyPart {
+  std::string name;
+  std::optional<std::size_t> index;  // "probes[2]"
+};
+
+bool bare_key_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+}
+
+// "a.b[2].c" -> parts; nullopt when malformed.
+std::optional<std::vector<KeyPart>> split_key(const std::string& key) {
+  std::vector<KeyPart> parts;
+  std::size_t i = 0;
+  while (true) {
+    KeyPart p;
+    while (i < key.size() && bare_key_char(key[i])) p.name += key[i++];
+    if (p.name.empty()) return std::nullopt;
+    if (i < key.size() && key[i] == '[') {
+      const std::size_t close = key.find(']', i);
+      if (close == std::string::npos || close == i + 1) return std::nullopt;
+      const std::string digits = key.substr(i + 1, close - i - 1);
+      if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9)
+        return std::nullopt;
+      p.index = std::stoul(digits);
+      i = close + 1;
+    }
+    parts.push_back(p);
+    if (i == key.size()) return parts;
+    if (key[i] != '.') return std::nullopt;
+    ++i;
+  }
+}
+
+std::string canonical(const std::vector<KeyPart>& parts) {
+  std::string s;
+  for (const auto& p : parts) {
+    if (!s.empty()) s += '.';
+    s += p.name;
+    if (p.index) s += "[" + std::to_string(*p.index) + "]";
+  }
+  return s;
+}
+
+// The override's value as TOML; text that is not a TOML value is taken as a string.
+Value parse_override_value(const std::string& raw) {
+  try {
+    std::istringstream in("v = " + raw);
+    const Value doc = toml::parse(in, kOverrideSource);
+    if (doc.is_table() && doc.as_table().size() == 1 && doc.contains("v"))
+      return doc.as_table().at("v");
+  } catch (const std::exception&) {
+  }
+  return Value(raw);
+}
+
+}  // namespace
+
+Value parse(const std::string& text, const std::string& source) {
+  try {
+    std::istringstream in(text);
+    return toml::parse(in, source);
+  } catch (const toml::syntax_error& e) {
+    throw InputError(source, "", "TOML syntax error at line " + std::to_string(e.location().line()) +
+                                     ": " + flatten(e.what()));
+  } catch (const std::exception& e) {
+    throw InputError(source, "", "TOML syntax error: " + flatten(e.what()));
+  }
+}
+
+std::optional<std::string> read_text_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return text.str();
+}
+
+std::string apply_override(Value& doc, const std::string& arg) {
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos) throw InputError(kOverrideSource, arg, "expected key=value");
+  const std::string key = trim(arg.substr(0, eq));
+  const auto parts = split_key(key);
+  if (!parts)
+    throw InputError(kOverrideSource, key,
+                     "expected a dotted key such as scheme.cfl or probes[0].x before '=' in " +
+                         quote(arg));
+  const std::string name = canonical(*parts);
+  const Value value = parse_override_value(trim(arg.substr(eq + 1)));
+
+  Value* cur = &doc;
+  for (std::size_t i = 0; i < parts->size(); ++i) {
+    const KeyPart& p = (*parts)[i];
+    const bool last = i + 1 == parts->size();
+    if (!cur->is_table())
+      throw InputError(kOverrideSource, name,
+                       "cannot set it: the value above it is " + describe(*cur) + ", not a table");
+    auto& table = cur->as_table();
+    if (p.index) {
+      const auto it = table.find(p.name);
+      const std::size_t have =
+          it != table.end() && it->second.is_array() ? it->second.as_array().size() : 0;
+      if (*p.index >= have)
+        throw InputError(kOverrideSource, name,
+                         "no element " + std::to_string(*p.index) + " in " + p.name + " (it has " +
+                             std::to_string(have) + ", counted from 0)");
+      cur = &it->second.as_array()[*p.index];
+      if (last) *cur = value;
+    } else if (last) {
+      table[p.name] = value;
+    } else {
+      if (!table.count(p.name)) table[p.name] = Value(toml::table{});
+      cur = &table[p.name];
+    }
+  }
+  return name;
+}
+
+}  // namespace slamsph::toml_reader
