@@ -21,7 +21,7 @@ std::vector<SceneOption> scheme_options() {
       "h_over_dx", [](Scene& s) -> double& { return s.scheme.h_over_dx; },
       {[](double x) { return x == 0.0 || (x >= 0.5 && x <= 3.0); },
        "0 (the kernel's default) or a ratio h/dx in [0.5, 3]"},
-      "smoothing length over spacing; 0 = the kernel's default (quintic 1.33)");
+      "smoothing length h over spacing dx (quintic default 1.33)");
   h_over_dx.resolved = [](const Scene&, const DerivedQuantities& d) {
     return toml_reader::format_double(d.h_over_dx);
   };
@@ -40,7 +40,7 @@ std::vector<SceneOption> scheme_options() {
       S::integer("scheme", "density_filter_interval",
               [](Scene& s) -> int& { return s.scheme.density_filter_interval; },
               {[](int n) { return n >= 0; }, "an integer >= 0 (0 = off)"},
-              "Shepard density filter (3.39) every N steps; 0 = off"),
+              "Shepard density filter (3.39) every N steps"),
       S::boolean("scheme", "filter_free_surface", [](Scene& s) -> bool& { return s.scheme.filter_free_surface; },
            "the density filter (3.39) on free-surface particles too"),
       S::boolean("scheme", "free_surface_correction",
@@ -60,7 +60,7 @@ std::vector<SceneOption> scheme_options() {
       S::number("scheme", "density_diffusion",
                     [](Scene& s) -> double& { return s.scheme.density_diffusion; },
                     {[](double x) { return x >= 0.0 && x <= 1.0; }, "a number in [0, 1] (0 = off)"},
-                    "delta of the Molteni-Colagrossi density diffusion (not in the thesis); 0 = off"),
+                    "delta of the Molteni-Colagrossi density diffusion (not in the thesis)"),
       S::boolean("scheme", "viscosity", [](Scene& s) -> bool& { return s.scheme.viscosity; },
            "viscous term of (3.35) with (3.36)"),
       S::boolean("scheme", "viscous_penalty", [](Scene& s) -> bool& { return s.scheme.viscous_penalty; },
@@ -101,7 +101,7 @@ std::vector<SceneOption> run_options() {
              "simulated seconds (wedge: after the keel's first contact) [s]"),
       S::integer("run", "threads", [](Scene& s) -> int& { return s.run.threads; },
               {[](int n) { return n >= 0; }, "an integer >= 0 (0 = OpenMP default)"},
-              "OpenMP threads; 0 = OpenMP default"),
+              "OpenMP threads"),
       S::number("health", "max_density_deviation",
              [](Scene& s) -> double& { return s.health.max_density_deviation; },
              {[](double x) { return x > 0.0; }, "a positive fraction"},
@@ -114,7 +114,7 @@ std::vector<SceneOption> run_options() {
       directory,
       S::number("output", "snapshot_interval", [](Scene& s) -> double& { return s.output.snapshot_interval; },
              {[](double x) { return x >= 0.0; }, "a number of seconds >= 0 (0 = no snapshots)"},
-             "simulated seconds between particle snapshots; 0 = none [s]"),
+             "simulated seconds between particle snapshots [s]"),
       S::integer("output", "series_every", [](Scene& s) -> int& { return s.output.series_every; },
               kAtLeastOne, "record a time-series row every N steps"),
       S::integer("output", "progress_every", [](Scene& s) -> int& { return s.output.progress_every; },
