@@ -1,5 +1,5 @@
 // Constant-velocity wedge entry against Zhao & Faltinsen (1993)
-// (verification/suites/zhao_faltinsen_suite.cpp, verification/cases/zhao_faltinsen/).
+// (verification/suites/zhao_faltinsen/, verification/cases/zhao_faltinsen/).
 //
 // Boost test suite `zhao_faltinsen` (ctest verification.zhao_faltinsen, the default run): the
 // analysis steps on synthetic sensor data with known answers, then the coarse variant (dx = 20 mm,
@@ -11,10 +11,8 @@
 // "acceptance.*" metrics; it writes zhao_faltinsen.results.toml for `slamsph report
 // zhao_faltinsen`.
 //
-// Environment: SLAMSPH_ZF_REUSE_RUNS=1 reuses completed run files with the same resolved options
-// (to re-judge or re-plot without running again); SLAMSPH_ZF_THREADS sets the OpenMP threads
-// (default 2); SLAMSPH_ZF_DEADRISES and SLAMSPH_ZF_RESOLUTIONS (comma-separated, degrees and
-// metres) narrow the acceptance sweep to part of it (its verdicts then cover only that part).
+// Environment: the suite's knobs (SLAMSPH_ZF_REUSE_RUNS, SLAMSPH_ZF_THREADS, SLAMSPH_ZF_DEADRISES,
+// SLAMSPH_ZF_RESOLUTIONS), read by apply_zhao_faltinsen_environment (zhao_faltinsen_suite.hpp).
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
@@ -22,12 +20,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "solver/kernel.hpp"
 #include "verification/metrics/metric_book.hpp"
 #include "verification/references/search_path.hpp"
-#include "verification/suites/zhao_faltinsen_suite.hpp"
+#include "verification/suites/zhao_faltinsen/face_contact.hpp"
+#include "verification/suites/zhao_faltinsen/zhao_faltinsen_suite.hpp"
 #include "verification/theory/wedge_theory.hpp"
 #include "verification_test_support.hpp"
 
@@ -39,45 +41,16 @@ using slamsph::verification::testing::results_dir;
 
 namespace {
 
-bool env_flag(const char* name) {
-  const char* v = std::getenv(name);
-  return v && *v && std::string(v) != "0";
-}
-
-int env_threads() {
-  const char* v = std::getenv("SLAMSPH_ZF_THREADS");
-  return (v && *v) ? std::max(1, std::atoi(v)) : 2;
-}
-
-std::vector<double> env_list(const char* name, std::vector<double> fallback) {
-  const char* v = std::getenv(name);
-  if (!v || !*v) return fallback;
-  std::vector<double> out;
-  std::string s(v);
-  std::size_t start = 0;
-  while (start <= s.size()) {
-    const std::size_t end = std::min(s.find(',', start), s.size());
-    if (end > start) out.push_back(std::stod(s.substr(start, end - start)));
-    start = end + 1;
-  }
-  return out.empty() ? fallback : out;
-}
-
 ZhaoFaltinsenOptions options_for(const std::string& variant, std::vector<double> dx) {
   ZhaoFaltinsenOptions o;
   o.variant = variant;
   o.resolutions = std::move(dx);
   o.deadrises = {30.0, 20.0, 35.6};
-  if (variant == "acceptance") {
-    o.resolutions = env_list("SLAMSPH_ZF_RESOLUTIONS", o.resolutions);
-    o.deadrises = env_list("SLAMSPH_ZF_DEADRISES", o.deadrises);
-  }
   o.cases_dir = cases_dir() / "zhao_faltinsen";
   o.run_dir = results_dir() / "zhao_faltinsen_runs" / variant;
   o.figure_dir = results_dir();
-  o.threads = env_threads();
-  o.reuse_runs = env_flag("SLAMSPH_ZF_REUSE_RUNS");
   o.progress = &std::clog;
+  apply_zhao_faltinsen_environment(o);
   return o;
 }
 
@@ -243,6 +216,61 @@ BOOST_AUTO_TEST_CASE(bin_spread_is_the_standard_error_of_the_sub_window_means) {
   BOOST_CHECK_THROW(bin_spread_over_time(c, 0.41, 1.0, 0.0, 10), std::invalid_argument);
 }
 
+BOOST_AUTO_TEST_CASE(one_sided_weight_is_the_kernel_integral_over_the_half_plane) {
+  using slamsph::KernelType;
+  using slamsph::verification::zhao_faltinsen::gap_for_weight;
+  using slamsph::verification::zhao_faltinsen::one_sided_weight;
+  for (KernelType k : {KernelType::Quintic, KernelType::CubicSpline, KernelType::WendlandC2,
+                       KernelType::Gaussian}) {
+    const double r = slamsph::default_h_over_dx(k);
+    // Half of the kernel's mass with the fluid's edge on the face; all of it with the face a
+    // support radius inside the fluid (the Gaussian, truncated at 3h, misses e^-9 of it).
+    const double mass = k == KernelType::Gaussian ? 1.0 - std::exp(-9.0) : 1.0;
+    BOOST_TEST(one_sided_weight(k, r, 0.0) == 0.5 * mass, tt::tolerance(1e-6));
+    BOOST_TEST(one_sided_weight(k, r, -slamsph::support_factor(k) * r) == mass,
+               tt::tolerance(1e-6));
+    BOOST_TEST(gap_for_weight(k, r, one_sided_weight(k, r, 0.7)) == 0.7, tt::tolerance(1e-6));
+  }
+  // The quintic at h = 1.33 dx, dx/2 and dx off the face: 0.30 and 0.14 (the contact tolerance's
+  // reason in metrics.toml); nested Simpson rules of 400 panels give 0.298634 and 0.143598. A face
+  // beyond the support has weight 0.
+  BOOST_TEST(one_sided_weight(KernelType::Quintic, 1.33, 0.5) == 0.298634, tt::tolerance(1e-4));
+  BOOST_TEST(one_sided_weight(KernelType::Quintic, 1.33, 1.0) == 0.143598, tt::tolerance(1e-4));
+  BOOST_TEST(one_sided_weight(KernelType::Quintic, 1.33, 4.0) == 0.0);
+  BOOST_TEST(gap_for_weight(KernelType::Quintic, 1.33, 0.6) == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(environment_narrows_the_acceptance_sweep_only) {
+  // The variables as the test run found them, put back at the end.
+  std::vector<std::pair<const char*, std::optional<std::string>>> saved;
+  for (const char* name : {"SLAMSPH_ZF_REUSE_RUNS", "SLAMSPH_ZF_THREADS", "SLAMSPH_ZF_DEADRISES",
+                           "SLAMSPH_ZF_RESOLUTIONS"}) {
+    const char* v = std::getenv(name);
+    saved.emplace_back(name, v ? std::optional<std::string>(v) : std::nullopt);
+  }
+  ::setenv("SLAMSPH_ZF_REUSE_RUNS", "1", 1);
+  ::setenv("SLAMSPH_ZF_THREADS", "3", 1);
+  ::setenv("SLAMSPH_ZF_DEADRISES", "30", 1);
+  ::setenv("SLAMSPH_ZF_RESOLUTIONS", "0.01,0.008", 1);
+  ZhaoFaltinsenOptions a;
+  apply_zhao_faltinsen_environment(a);
+  ZhaoFaltinsenOptions c;
+  c.variant = "coarse";
+  c.resolutions = {0.020};
+  apply_zhao_faltinsen_environment(c);
+  for (const auto& [name, value] : saved)
+    value ? ::setenv(name, value->c_str(), 1) : ::unsetenv(name);
+  BOOST_TEST(a.reuse_runs);
+  BOOST_TEST(a.threads == 3);
+  BOOST_TEST(a.narrowed);
+  BOOST_TEST(a.deadrises == std::vector<double>{30.0}, tt::per_element());
+  BOOST_TEST(a.resolutions == (std::vector<double>{0.01, 0.008}), tt::per_element());
+  BOOST_TEST(c.reuse_runs);
+  BOOST_TEST(!c.narrowed);
+  BOOST_TEST(c.deadrises == (std::vector<double>{30.0, 20.0, 35.6}), tt::per_element());
+  BOOST_TEST(c.resolutions == std::vector<double>{0.020}, tt::per_element());
+}
+
 // ---- the coarse variant (dx = 20 mm) ----------------------------------------------------------
 
 BOOST_AUTO_TEST_CASE(coarse_every_metric_of_the_variant_is_judged) {
@@ -321,23 +349,9 @@ BOOST_AUTO_TEST_SUITE(zhao_faltinsen_acceptance, *utf::disabled())
 
 BOOST_AUTO_TEST_CASE(sweep) {
   // The sweep's spacings are the suite's default (zhao_faltinsen_suite.hpp), stated once.
-  SuiteResults r =
+  // A narrowed sweep (SLAMSPH_ZF_DEADRISES / SLAMSPH_ZF_RESOLUTIONS) judges only what it ran.
+  const SuiteResults r =
       run_zhao_faltinsen_suite(options_for("acceptance", ZhaoFaltinsenOptions{}.resolutions));
-  if (std::getenv("SLAMSPH_ZF_DEADRISES") || std::getenv("SLAMSPH_ZF_RESOLUTIONS")) {
-    // A narrowed sweep judges only what it ran: the metrics of the cases and resolutions left out
-    // are dropped (and said so), not failed.
-    std::size_t dropped = 0;
-    std::vector<Verdict> kept;
-    for (const Verdict& v : r.verdicts)
-      if (v.case_name == "(not computed)")
-        ++dropped;
-      else
-        kept.push_back(v);
-    r.verdicts = std::move(kept);
-    r.notes.push_back("Narrowed sweep (SLAMSPH_ZF_DEADRISES / SLAMSPH_ZF_RESOLUTIONS): " +
-                      std::to_string(dropped) +
-                      " metrics of the cases and resolutions not run are not judged here.");
-  }
   testing::write_results(r);
   for (const Verdict& v : r.verdicts)
     BOOST_TEST(v.case_name != "(not computed)", v.metric << ": " << v.detail);

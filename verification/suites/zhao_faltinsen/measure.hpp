@@ -1,0 +1,107 @@
+#pragma once
+// The Zhao-Faltinsen suite's numbers: what it knows of each case (its scene's physics and its
+// references) and what it measured on each run file. Internal to the suite's folder.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "solver/kernel.hpp"
+#include "solver/scene.hpp"
+#include "verification/metrics/norms.hpp"
+#include "verification/references/reference_curve.hpp"
+#include "verification/suites/zhao_faltinsen/zhao_faltinsen_suite.hpp"
+
+namespace slamsph::verification::zhao_faltinsen {
+
+inline constexpr double kCollapseTimes[] = {0.5, 0.7, 0.9};  // fractions of T
+inline constexpr double kSpikeEnd = 0.1;  // first-contact spike window, fraction of T
+// The compared window ends where the reference, past its peak, falls below 10 % of the peak.
+inline constexpr double kJetFraction = 0.1;
+
+// What the run file says about the run itself.
+struct RunRecord {
+  std::string run_file;
+  bool completed = false, reused = false;
+  std::string failure, diagnosis;
+  double wall = 0.0, threads = 0.0, particles = 0.0, steps = 0.0;
+  double largest_speed = 0.0;  // the fastest fluid particle of the recorded series
+  std::string code_version;
+};
+
+// One run of one case at one dx, and what the suite measured on it.
+struct RunMeasure {
+  double dx = 0.0;
+  std::string label;  // "6mm"
+  RunRecord run;
+
+  CpProfile pooled;  // Cp(zeta) over the pooling window
+  std::size_t pooled_samples = 0;
+  ProfilePeak peak;
+  BinSpread peak_spread;   // the peak bin over 0.05 T sub-windows (ringing)
+  double cf = 0.0;         // (1/tan b) int Cp dzeta of the pooled profile
+  double cf_pair = 0.0;    // mean F_y / (rho V^3 t) of the pair forces over the window
+  double cf_sensor = 0.0;  // mean of the instantaneous sensor-integrated coefficient
+  std::vector<double> cf_t, cf_sensor_t, cf_pair_t;  // time series for the figure
+  std::optional<CurveComparison> cmp;                // against the case's own digitised curve
+  double mlm_lower = 0.0;  // relative L2 against the MLM over zeta in [-1, 0]
+  double contact = 0.0;    // mean Shepard weight of the lower-face readings
+  // The same pooling of the other reading of the sensors, where the run file has it (not judged).
+  std::string other_name;
+  std::optional<CpProfile> pooled_other;
+  ProfilePeak peak_other;
+  std::optional<CurveComparison> cmp_other;
+  double mlm_lower_other = 0.0;
+  std::vector<CpProfile> at_times;  // instantaneous profiles at kCollapseTimes
+  double collapse = 0.0;
+  double collapse_hi = 0.0;
+  double spike_cp = 0.0, spike_t = 0.0;
+};
+
+// The physics of a case's scene that the analysis and the notes use.
+struct CasePhysics {
+  double beta = 0.0, V = 1.0, rho0 = 1000.0, c0 = 0.0;
+  double T = 0.0;  // similarity window B tan(beta) / (pi V)
+  double keel_x = 0.0;
+  double H = 1.0;                              // still-water depth [m]
+  double breadth = 0.0, height = 0.0;          // of the wedge [m]
+  double tank_width = 0.0, tank_height = 0.0;  // [m]
+  double gravity = 0.0;                        // [m/s^2]
+  KernelType kernel = KernelType::Quintic;
+  double h_over_dx = 0.0;  // the kernel's h/dx as the run resolves it
+  std::string reading;     // how the sensors read the face: "Shepard" or "linear"
+};
+CasePhysics case_physics(const Scene& scene);
+
+struct CaseResult {
+  const ZhaoFaltinsenCase* c = nullptr;
+  CasePhysics phys;
+  std::optional<ReferenceCurve> curve;  // own (or, for 35.6, the 30 deg one shown beside)
+  std::string curve_missing;            // the not-available message
+  std::optional<double> table_cp, table_zeta;
+  double zeta_cut = 0.0;         // upper end of the compared window (jet left out); from the curve
+  std::vector<RunMeasure> runs;  // coarse to fine
+
+  bool own_curve() const { return curve && c->own_reference; }
+  // The similarity peak where the table has it, else the MLM's (35.6 deg).
+  double peak_scale() const;
+  // F / (rho V^3 t) of the own digitised curve; NaN without one.
+  double reference_force() const;
+};
+
+// Where, beyond its peak, the reference first falls below kJetFraction of the peak.
+double jet_start(const ReferenceCurve& curve);
+// How sharp the reference peak is: the zeta distance from the peak to where, past it, the curve
+// has fallen to half the peak.
+double peak_fall_width(const ReferenceCurve& curve);
+
+// Every number of one completed run (throws where the run file leaves nothing to measure).
+void measure_run(const CaseResult& cr, RunMeasure& m);
+
+// The completed runs of a case, coarse to fine, and their errors against the similarity solution.
+struct SweepErrors {
+  std::vector<double> dx, cp_max, cf, wall;
+  std::vector<double> e_cp, e_l2, e_cf;  // |Cp_max / table - 1|, rel L2, |CF / reference - 1|
+};
+SweepErrors sweep_errors(const CaseResult& cr);
+
+}  // namespace slamsph::verification::zhao_faltinsen

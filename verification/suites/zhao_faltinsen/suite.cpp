@@ -1,0 +1,112 @@
+// The Zhao-Faltinsen suite as a pipeline: plan -> make or reuse the runs -> measure -> judge ->
+// figures, tables, notes.
+#include <fmt/format.h>
+
+#include <exception>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "solver/version.hpp"
+#include "verification/suites/common/suite_support.hpp"
+#include "verification/suites/zhao_faltinsen/figures.hpp"
+#include "verification/suites/zhao_faltinsen/judge.hpp"
+#include "verification/suites/zhao_faltinsen/notes.hpp"
+#include "verification/suites/zhao_faltinsen/plan.hpp"
+#include "verification/suites/zhao_faltinsen/runs.hpp"
+#include "verification/suites/zhao_faltinsen/tables.hpp"
+#include "verification/suites/zhao_faltinsen/zhao_faltinsen_suite.hpp"
+
+namespace slamsph::verification {
+
+namespace {
+
+using namespace zhao_faltinsen;
+
+// One case's runs, made or reused and measured. A run that completed but left nothing to measure
+// (no wetted sensor, say) is judged like a failed run, with the reason.
+void run_case(CaseResult& cr, const Plan& plan, const ZhaoFaltinsenOptions& opt) {
+  for (double dx : plan.dxs) {
+    RunMeasure m;
+    m.dx = dx;
+    m.label = mm_label(dx);
+    const Scene scene = planned_scene(plan, *cr.c, dx, opt.overrides);
+    cr.phys = case_physics(scene);
+    m.run = make_or_reuse_run(scene, cr.c->name + " dx = " + m.label, opt);
+    if (m.run.completed) {
+      try {
+        measure_run(cr, m);
+      } catch (const std::exception& e) {
+        m.run.completed = false;
+        m.run.failure = "analysis";
+        m.run.diagnosis = e.what();
+      }
+    }
+    cr.runs.push_back(std::move(m));
+  }
+}
+
+// A narrowed run list judges only what it ran: the metrics of the cases and spacings left out are
+// dropped (and said so), not failed.
+void drop_metrics_not_run(SuiteResults& res) {
+  std::size_t dropped = 0;
+  std::vector<Verdict> kept;
+  for (const Verdict& v : res.verdicts)
+    if (v.case_name == "(not computed)")
+      ++dropped;
+    else
+      kept.push_back(v);
+  res.verdicts = std::move(kept);
+  res.notes.push_back(
+      "Narrowed sweep (SLAMSPH_ZF_DEADRISES / SLAMSPH_ZF_RESOLUTIONS): " + std::to_string(dropped) +
+      " metrics of the cases and resolutions not run are not judged here.");
+}
+
+template <class T>
+void append(std::vector<T>& to, std::vector<T> from) {
+  to.insert(to.end(), std::make_move_iterator(from.begin()), std::make_move_iterator(from.end()));
+}
+
+}  // namespace
+
+SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
+  const suites::WallClock clock;
+  const Plan plan = plan_suite(opt);
+  SuiteResults res;
+  res.suite = plan.suite;
+  res.title = fmt::format("Constant-velocity wedge entry against Zhao & Faltinsen (1993) ({})",
+                          opt.variant);
+  res.code_version = code_version();
+  suites::MetricBook book(plan.metrics_file, opt.variant);
+
+  ReferenceNotes refs;
+  const std::optional<ReferenceTable> table = load_peak_table(plan, refs);
+  std::vector<CaseResult> cases;
+  for (const ZhaoFaltinsenCase* c : plan.cases) {
+    cases.push_back(case_with_references(*c, table, plan, refs));
+    run_case(cases.back(), plan, opt);
+  }
+
+  judge_cases(book, cases, opt.variant);
+  res.verdicts = book.finish();
+  for (const CaseResult& cr : cases) add_case_figures(res, cr, opt.figure_dir);
+  add_tables(res, cases);
+  add_sweep_figures(res, cases, opt.threads);
+
+  res.notes = {setup_note(cases, plan, opt.threads), method_note(cases)};
+  append(res.notes, refs.missing);
+  append(res.notes, reference_notes(cases, refs));
+  append(res.notes, failure_explanations(cases, res.verdicts));
+  append(res.notes, odd_run_notes(cases));
+  append(res.notes, skipped_note(book.skipped()));
+  if (opt.narrowed) drop_metrics_not_run(res);
+
+  // What the suite cost: this call, plus the recorded wall time of every run it reused.
+  res.wall_seconds = clock.seconds();
+  for (const CaseResult& cr : cases)
+    for (const RunMeasure& m : cr.runs)
+      if (m.run.reused) res.wall_seconds += m.run.wall;
+  return res;
+}
+
+}  // namespace slamsph::verification

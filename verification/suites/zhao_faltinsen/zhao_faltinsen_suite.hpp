@@ -1,0 +1,76 @@
+#pragma once
+// Constant-velocity wedge entry against Zhao & Faltinsen (1993): runs the solver's wedge scene
+// (verification/cases/zhao_faltinsen/wedge_<deadrise>.toml) at a list of particle spacings, turns
+// the face sensors into Cp(zeta) (cp_profile.hpp) and sets it beside the similarity solution,
+// Wagner's outer solution and the modified Logvinovich model. Every value is judged against
+// verification/cases/zhao_faltinsen/metrics.toml. The method and every number of it are written
+// once, in verification/cases/zhao_faltinsen/README.md; the results' notes point there and give
+// the numbers of the runs (kernel, h/dx, windows, cuts).
+//
+// The suite is a pipeline, one file per step in this folder: plan (which runs), runs (make or
+// reuse them), measure (run file -> numbers), judge (numbers -> verdicts), figures, tables, notes.
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "verification/references/search_path.hpp"
+#include "verification/report/results.hpp"
+#include "verification/suites/zhao_faltinsen/cp_profile.hpp"
+
+namespace slamsph::verification {
+
+// One deadrise of the suite.
+struct ZhaoFaltinsenCase {
+  std::string name;  // "deadrise_30": verdict case names and metric names
+  double deadrise_deg = 30.0;
+  std::string case_file;        // file name in the case directory
+  std::string reference_curve;  // digitised Cp(zeta) file looked up on the search path
+  bool own_reference = true;    // false: the curve is the 30 deg one, shown beside (35.6 deg)
+  std::optional<double> table_deadrise;  // row of the peaks table, when it has one
+};
+
+// 30 (Zhao-Faltinsen), 20 (Zhao-Faltinsen) and 35.6 (the thesis) degrees.
+const std::vector<ZhaoFaltinsenCase>& zhao_faltinsen_cases();
+
+struct ZhaoFaltinsenOptions {
+  // "coarse" (the default ctest, 20 mm) or "acceptance" (the sweep): the first part of every
+  // metric name, so one metrics file holds both variants' tolerances.
+  std::string variant = "acceptance";
+  std::vector<double> resolutions = {0.010, 0.008, 0.006, 0.004};  // dx [m], any order
+  std::vector<double> deadrises = {30.0, 20.0, 35.6};  // a subset of zhao_faltinsen_cases()
+  std::filesystem::path cases_dir;     // empty: verification_cases_dir() / "zhao_faltinsen"
+  std::filesystem::path metrics_file;  // empty: cases_dir / "metrics.toml"
+  std::filesystem::path run_dir;       // where the run files go (required)
+  // Where the pressure-field scatter (.dat, .gp and, with gnuplot, .png) goes; empty: not written.
+  std::filesystem::path figure_dir;
+  int threads = 2;
+  // Reuse a run file found in run_dir when it completed and records the same resolved options
+  // (reusable_run_file; the report says so); otherwise every run is made afresh.
+  bool reuse_runs = false;
+  // The run list is part of the variant's: the metrics of the cases and spacings left out are
+  // dropped with a note instead of failed as not computed.
+  bool narrowed = false;
+  std::ostream* progress = nullptr;  // one line per run (and the solver's progress lines)
+  std::optional<ReferenceSearchPath> references;  // empty: ReferenceSearchPath::standard()
+  std::string suite_name;  // empty: "zhao_faltinsen" (acceptance) or "zhao_faltinsen_<variant>"
+  std::vector<std::string> overrides;  // extra scene overrides for every run (key=value)
+};
+
+// The environment knobs of the suite's tests and of scripts/run-default.sh:
+//   SLAMSPH_ZF_REUSE_RUNS=1  reuse_runs (re-judge or re-plot without running again);
+//   SLAMSPH_ZF_THREADS=n     threads;
+//   SLAMSPH_ZF_DEADRISES, SLAMSPH_ZF_RESOLUTIONS (comma-separated degrees and metres): the
+//     acceptance variant only, a part of its sweep (narrowed). The coarse variant always judges
+//     its whole run list.
+// Throws std::invalid_argument for a list entry that is not a number.
+void apply_zhao_faltinsen_environment(ZhaoFaltinsenOptions& options);
+
+// Runs the suite. Verdict case names "<case>/dx_<mm>mm" (per run) or "<case>" (over the sweep);
+// metric names "<variant>.<case>.dx_<mm>mm.<what>" and "<variant>.<case>.<what>". Throws when
+// the metrics or a case file cannot be read, or a run cannot be written; a run that fails
+// (instability) gives failed verdicts with its diagnosis.
+SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& options);
+
+}  // namespace slamsph::verification
