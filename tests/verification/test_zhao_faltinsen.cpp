@@ -29,6 +29,7 @@
 #include "verification/metrics/metric_book.hpp"
 #include "verification/references/search_path.hpp"
 #include "verification/suites/zhao_faltinsen/face_contact.hpp"
+#include "verification/suites/zhao_faltinsen/notes.hpp"
 #include "verification/suites/zhao_faltinsen/zhao_faltinsen_suite.hpp"
 #include "verification/theory/wedge_theory.hpp"
 #include "verification_test_support.hpp"
@@ -238,6 +239,31 @@ BOOST_AUTO_TEST_CASE(one_sided_weight_is_the_kernel_integral_over_the_half_plane
   BOOST_TEST(one_sided_weight(KernelType::Quintic, 1.33, 1.0) == 0.143598, tt::tolerance(1e-4));
   BOOST_TEST(one_sided_weight(KernelType::Quintic, 1.33, 4.0) == 0.0);
   BOOST_TEST(gap_for_weight(KernelType::Quintic, 1.33, 0.6) == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(a_low_face_weight_reads_as_the_gap_of_the_runs_kernel) {
+  namespace zf = slamsph::verification::zhao_faltinsen;
+  // A run whose lower face reads the weight of the quintic at h = 1.33 dx with the fluid's edge
+  // 0.8 dx off the face: the note says so, in dx and in mm (dx = 10 mm), with the kernel named.
+  zf::CaseResult cr;
+  cr.c = &zhao_faltinsen_cases().front();
+  cr.phys.kernel = slamsph::KernelType::Quintic;
+  cr.phys.h_over_dx = 1.33;
+  zf::RunMeasure m;
+  m.dx = 0.01;
+  m.label = "10mm";
+  m.run.completed = true;
+  m.contact = zf::one_sided_weight(slamsph::KernelType::Quintic, 1.33, 0.8);
+  cr.runs.push_back(m);
+  m.label = "8mm";
+  m.contact = 0.31;  // in contact to within half a spacing: no note
+  cr.runs.push_back(m);
+  const std::vector<std::string> notes = zf::odd_run_notes({cr});
+  BOOST_TEST_REQUIRE(notes.size() == 1u);
+  BOOST_TEST(notes[0].find("deadrise_30 at dx = 10mm: the fluid is off the wedge face") !=
+             std::string::npos);
+  BOOST_TEST(notes[0].find("about 0.8 dx = 8 mm off the face") != std::string::npos, notes[0]);
+  BOOST_TEST(notes[0].find("quintic kernel, h = 1.33 dx") != std::string::npos, notes[0]);
 }
 
 BOOST_AUTO_TEST_CASE(environment_narrows_the_acceptance_sweep_only) {
