@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "verification/suites/free_fall_suite.hpp"
+#include "verification/suites/free_fall/free_fall_suite.hpp"
 #include "verification_test_support.hpp"
 
 using namespace slamsph::verification;

@@ -2,7 +2,13 @@
 // Free fall of a wedge with fluid-solid coupling (thesis chapter 5): the body with the water's
 // density as in the thesis, and with its true density, against von Kármán / Wagner momentum theory
 // over the first 20 ms after contact; Zhirong et al. (2016) drop-test curves when a user supplies
-// them on the reference search path.
+// them on the reference search path. The method and every number: verification/cases/free_fall/
+// README.md.
+//
+// The suite in pieces: plan (the two bodies: plan.hpp), measure (run file -> kinematics:
+// measure.hpp), judge (kinematics -> momentum-theory comparison -> verdicts: judge.hpp), figures
+// (figures, tables, notes: figures.hpp) and the drop-test curves (references.hpp);
+// free_fall_suite.cpp joins them.
 #include <filesystem>
 #include <string>
 #include <vector>
