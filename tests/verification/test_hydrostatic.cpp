@@ -1,9 +1,9 @@
-// Hydrostatic equilibrium suite (verification/suites/hydrostatic_suite.cpp) against
+// Hydrostatic equilibrium suite (verification/suites/hydrostatic/) against
 // verification/cases/hydrostatic/.
 //
 // Boost test suite `hydrostatic` (ctest verification.hydrostatic, the default run): the 1.0 m x
 // 0.5 m tank at H/dx = 20, 28, 40 for 2 s, judged against metrics.toml; writes
-// hydrostatic.results.toml (`slamsph report hydrostatic`).
+// hydrostatic.results.toml (`slamsph report hydrostatic`) and its run files into hydrostatic_runs/.
 // Boost test suite `hydrostatic_acceptance` (ctest verification.hydrostatic_acceptance, label
 // "acceptance", disabled unless named): the thesis tank 2.8 m x 1.0 m at H/dx = 50, 70, 100 for
 // 2 s, judged against acceptance_metrics.toml; writes hydrostatic_acceptance.results.toml.
@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "verification/metrics/metric_book.hpp"
-#include "verification/suites/hydrostatic_suite.hpp"
+#include "verification/suites/hydrostatic/hydrostatic_suite.hpp"
 #include "verification_test_support.hpp"
 
 namespace bdata = boost::unit_test::data;
@@ -40,7 +40,8 @@ const SuiteResults& results(const HydrostaticPlan& plan) {
   static std::map<std::string, SuiteResults> cache;
   auto it = cache.find(plan.suite);
   if (it == cache.end()) {
-    SuiteResults r = run_hydrostatic_suite(metrics_file(plan), plan, &std::clog);
+    SuiteResults r = run_hydrostatic_suite(metrics_file(plan), testing::results_dir() / "hydrostatic_runs",
+                                           plan, &std::clog);
     testing::write_results(r);
     it = cache.emplace(plan.suite, std::move(r)).first;
   }

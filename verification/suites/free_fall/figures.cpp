@@ -113,7 +113,9 @@ std::vector<std::string> notes(const FreeFallOptions& o, const Scene& base,
       format_significant(base.wedge.deadrise_deg) + "°, breadth " +
       format_significant(base.wedge.breadth) + " m, water " +
       format_significant(base.tank.water_depth) + " m deep, entry speed " +
-      format_significant(base.motion.velocity) + " m/s (a 0.324 m drop), dx = " +
+      format_significant(base.motion.velocity) + " m/s (a " +
+      format_significant(base.motion.velocity * base.motion.velocity / (2.0 * std::abs(base.gravity))) +
+      " m drop), dx = " +
       format_significant(base.dx) + " m. Two runs: the body at the water's density, as the "
       "thesis has it, and at its true density " + format_significant(o.true_density) +
       " kg/m^3; both vertical only.");

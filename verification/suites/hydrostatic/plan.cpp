@@ -1,0 +1,34 @@
+#include "verification/suites/hydrostatic/plan.hpp"
+
+#include <fmt/format.h>
+
+#include <string>
+#include <vector>
+
+namespace slamsph::verification {
+
+const HydrostaticPlan& hydrostatic_default_plan() {
+  static const HydrostaticPlan p{"default", "hydrostatic", "Hydrostatic equilibrium (still-water tank)",
+                                 "tank.toml", {20, 28, 40}, 0.5, 0.005};
+  return p;
+}
+
+const HydrostaticPlan& hydrostatic_acceptance_plan() {
+  static const HydrostaticPlan p{"acceptance", "hydrostatic_acceptance",
+                                 "Hydrostatic equilibrium, thesis tank (acceptance sweep)",
+                                 "thesis_tank.toml", {50, 70, 100}, 0.5, 0.005};
+  return p;
+}
+
+namespace hydrostatic {
+
+Scene resolution_scene(const std::filesystem::path& case_file, const HydrostaticPlan& plan, int n) {
+  const Scene base = load_scene(case_file.string());
+  const double dx = base.tank.water_depth / n;
+  const std::vector<std::string> sets = {fmt::format("geometry.dx={:.17g}", dx),
+                                         fmt::format("scene.name=\"{}_n{}\"", plan.suite, n)};
+  return load_scene(case_file.string(), sets);
+}
+
+}  // namespace hydrostatic
+}  // namespace slamsph::verification
