@@ -75,13 +75,31 @@ def functions(path):
     return [(n, s, e - s + 1) for n, s, e in results if e is not None]
 
 
+def self_test():
+    """The scanner must see a function one line over the limit, and not one at it: otherwise the
+    check could not fail."""
+    import tempfile
+    body = "  int x = 0;\n"
+    with tempfile.TemporaryDirectory() as d:
+        f = Path(d) / "probe.cpp"
+        f.write_text("namespace a {\nint at_limit(int y) {\n" + body * (MAX_FUNCTION - 2) + "}\n"
+                     "struct S {\n  void over(int y) const {\n" + body * (MAX_FUNCTION - 1) + "  }\n};\n}\n")
+        found = {name: length for name, _, length in functions(f)}
+    return found.get("at_limit") == MAX_FUNCTION and found.get("over") == MAX_FUNCTION + 1
+
+
 def main():
     root = Path(sys.argv[1]) if len(sys.argv) > 1 else Path(__file__).resolve().parent.parent
+    if not self_test():
+        print("structure: the scanner does not measure a probe function right")
+        return 2
     bad = []
+    scanned = 0
     for top in ("solver", "verification"):
         for path in sorted((root / top).rglob("*")):
             if path.suffix not in (".cpp", ".hpp"):
                 continue
+            scanned += 1
             rel = path.relative_to(root)
             lines = path.read_text().count("\n")
             if lines > MAX_FILE:
@@ -89,9 +107,12 @@ def main():
             for name, start, length in functions(path):
                 if length > MAX_FUNCTION:
                     bad.append(f"{rel}:{start}: {name} is {length} lines (limit {MAX_FUNCTION})")
+    if scanned == 0:
+        print(f"structure: no source file under {root}/solver or {root}/verification")
+        return 2
     for b in bad:
         print(b)
-    print(f"structure: {len(bad)} over the limits")
+    print(f"structure: {scanned} files, {len(bad)} over the limits")
     return 1 if bad else 0
 
 

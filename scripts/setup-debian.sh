@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(g++ cmake ninja-build git pkg-config
           libeigen3-dev libhdf5-dev hdf5-tools libgsl-dev
           libgtest-dev libgmock-dev libboost-test-dev libbenchmark-dev
-          libtoml11-dev libcli11-dev libfmt-dev gnuplot-nox)
+          libtoml11-dev libcli11-dev libfmt-dev gnuplot-nox python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

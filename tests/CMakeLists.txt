@@ -49,3 +49,10 @@ slamsph_cli_failure(unstable_cfl 1 "run stopped" --written -- run ${SLAMSPH_TANK
   --set scheme.cfl=5 --set geometry.dx=0.05 --set geometry.tank_width=1.0
   --set geometry.tank_height=1.0 --set geometry.water_depth=0.5 --set run.end_time=5.0
   --set output.snapshot_interval=0.5 --set probes=[])
+
+# Structure limits of issue 13: no function over 100 lines and no file over 500 under solver/ and
+# verification/ (scripts/check_structure.py prints every offender).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME structure.limits COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_structure.py
+         ${CMAKE_SOURCE_DIR})
+set_tests_properties(structure.limits PROPERTIES LABELS unit TIMEOUT 60)

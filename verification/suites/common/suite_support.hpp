@@ -19,6 +19,12 @@
 
 namespace slamsph::verification::suites {
 
+// A case file named as the report may name it: its case folder and file name
+// ("zhao_faltinsen/metrics.toml"), not the directory of the machine that judged it.
+inline std::string case_relative(const std::filesystem::path& file) {
+  return (file.parent_path().filename() / file.filename()).generic_string();
+}
+
 class MetricBook {
  public:
   explicit MetricBook(const std::filesystem::path& file) : metrics_(load_case_metrics(file)) {}
@@ -34,7 +40,7 @@ class MetricBook {
         metrics_.order.push_back(name);
       }
     if (metrics_.order.empty())
-      throw std::runtime_error(file.string() + ": no metric starts with '" + prefix + "'");
+      throw std::runtime_error(case_relative(file) + ": no metric starts with '" + prefix + "'");
   }
 
   const CaseMetrics& metrics() const { return metrics_; }
@@ -53,7 +59,7 @@ class MetricBook {
       v.comparison = "?";
       v.reason = "no tolerance for this metric";
       v.passed = false;
-      v.detail = "metric '" + name + "' is missing from " + metrics_.source_path;
+      v.detail = "metric '" + name + "' is missing from " + case_relative(metrics_.source_path);
     } else {
       recorded_.insert(name);
       v = evaluate(metrics_.at(name), value, case_name);

@@ -99,17 +99,19 @@ std::string write_field_plot(const fs::path& dir, const std::string& stem, const
       out << fmt::format("{:.6g} {:.6g} {:.5g}\n", f.x[i], f.y[i], f.cp[i]);
     std::ofstream w(wedge);
     for (const auto& [x, y] : outline) w << fmt::format("{:.6g} {:.6g}\n", x, y);
-    if (!out || !w) return "pressure-field scatter: cannot write " + dat.string();
+    if (!out || !w) return "pressure-field scatter: cannot write " + dat.filename().string();
   }
   if (!write_palette_script(gp, dat, wedge, png, title, cp_top))
-    return "pressure-field scatter: cannot write " + gp.string();
+    return "pressure-field scatter: cannot write " + gp.filename().string();
   const std::string cmd = "gnuplot '" + gp.string() + "' > /dev/null 2>&1";
   const int rc = std::system(cmd.c_str());
   if (rc != 0 || !fs::exists(png, ec))
     return fmt::format("pressure-field scatter: gnuplot did not render {} (the script is {})",
-                       png.string(), gp.string());
-  return fmt::format("[{}]({}) (gnuplot script `{}`, data `{}`)", png.filename().string(),
-                     png.string(), gp.string(), dat.string());
+                       png.filename().string(), gp.filename().string());
+  // Named by file alone, in the suite's results directory: a report names no directory of the
+  // machine that rendered it.
+  return fmt::format("`{}` in the suite's results directory (gnuplot script `{}`, data `{}`)",
+                     png.filename().string(), gp.filename().string(), dat.filename().string());
 }
 
 // One series per band of Cp (the report draws series, not a colour map), every stride-th point.
