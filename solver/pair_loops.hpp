@@ -133,14 +133,18 @@ template <bool Corrected, class Kernel, class Params, class... FT, class... WT, 
 struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT...>,
                     CorrectionTerm> {
   static constexpr bool kComputesL = Corrected && !std::is_void_v<CorrectionTerm>;
+  // What the pass's terms declare, and L_i wherever the gradient is corrected.
+  static constexpr FieldSet kFields =
+      fields_of<FT..., WT..., CorrectionTerm>() |
+      (Corrected ? FieldSet{Field::GradientCorrection} : FieldSet{});
 
-  template <class... T>
-  static inline void sum(const Kernel& kernel, const NeighbourList& list, Particles& P,
-                         std::uint32_t i, const Params& params, std::tuple<T...>& terms) {
+  // The terms of particle i over the neighbours nb[0..m) (its list, or a part of it). Ps is
+  // const Particles where nothing is stored (no CorrectionTerm).
+  template <class Ps, class... T>
+  static inline void sum(const Kernel& kernel, const std::uint32_t* __restrict nb, std::size_t m,
+                         Ps& P, std::uint32_t i, const Params& params, std::tuple<T...>& terms) {
     const double* __restrict x = P.x.data();
     const double* __restrict y = P.y.data();
-    const std::uint32_t* __restrict nb = list.begin(i);
-    const auto m = static_cast<std::size_t>(list.end(i) - nb);
     PairBuffers& b = pair_buffers();
     b.reserve(m);
     double* __restrict brx = b.rx.data();
@@ -196,13 +200,15 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
 #pragma omp parallel for schedule(static)
     for (std::int64_t ii = 0; ii < n; ++ii) {
       const auto i = static_cast<std::uint32_t>(ii);
+      const std::uint32_t* nb = list.begin(i);
+      const auto m = static_cast<std::size_t>(list.end(i) - nb);
       if (P.phase[i] == static_cast<std::uint8_t>(Phase::Fluid)) {
         std::tuple<FT...> terms{FT(P, i, params)...};
-        sum(kernel, list, P, i, params, terms);
+        sum(kernel, nb, m, P, i, params, terms);
         std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
       } else {
         std::tuple<WT...> terms{WT(P, i, params)...};
-        sum(kernel, list, P, i, params, terms);
+        sum(kernel, nb, m, P, i, params, terms);
         std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
       }
     }

@@ -28,12 +28,52 @@ void Particles::add_body(double px, double py, double bx, double by, double dens
 }
 
 namespace {
+// Every per-particle array of the scheme, once. State is carried from step to step (permuted at
+// every re-sort); scratch is what an evaluation or a step computes (always there, permuted only
+// inside a step); an optional array is scratch that exists only when its field is in the set.
+// The body-frame offsets are the body's own (add_body, permute).
+enum class Role { State, Scratch, Optional };
 template <class T>
-void size_if(std::vector<T>& v, bool needed, std::size_t n) {
-  if (needed) {
-    v.assign(n, T{});
-  } else {
-    std::vector<T>().swap(v);
+struct Column {
+  std::vector<T> Particles::*member;
+  Role role;
+  Field field = Field{};  // Optional only
+};
+using P = Particles;
+constexpr Column<double> kDoubles[] = {
+    {&P::x, Role::State}, {&P::y, Role::State}, {&P::vx, Role::State}, {&P::vy, Role::State},
+    {&P::rho, Role::State},
+    {&P::x_n, Role::Scratch}, {&P::y_n, Role::Scratch}, {&P::vx_n, Role::Scratch},
+    {&P::vy_n, Role::Scratch}, {&P::rho_n, Role::Scratch}, {&P::ax, Role::Scratch},
+    {&P::ay, Role::Scratch}, {&P::drho, Role::Scratch}, {&P::p, Role::Scratch},
+    {&P::psi, Role::Scratch}, {&P::volume, Role::Scratch}, {&P::p_over_psi2, Role::Scratch},
+    {&P::L00, Role::Optional, Field::GradientCorrection},
+    {&P::L01, Role::Optional, Field::GradientCorrection},
+    {&P::L10, Role::Optional, Field::GradientCorrection},
+    {&P::L11, Role::Optional, Field::GradientCorrection},
+    {&P::rho_filtered, Role::Optional, Field::DensityFilter},
+    {&P::du_x, Role::Optional, Field::VelocityAverage},
+    {&P::du_y, Role::Optional, Field::VelocityAverage},
+    {&P::shift_x, Role::Optional, Field::Shifting},
+    {&P::shift_y, Role::Optional, Field::Shifting},
+    {&P::nu, Role::Optional, Field::ViscousPenalty},
+};
+constexpr Column<std::uint8_t> kBytes[] = {
+    {&P::phase, Role::State},
+    {&P::free_surface, Role::Optional, Field::FreeSurface},
+};
+constexpr Column<std::uint16_t> kShorts[] = {{&P::neighbours, Role::Scratch}};
+constexpr Column<std::uint32_t> kWords[] = {{&P::id, Role::State}};
+
+template <class T, std::size_t N>
+void allocate(Particles& particles, const Column<T> (&columns)[N], const FieldSet& f) {
+  const std::size_t n = particles.size();
+  for (const Column<T>& c : columns) {
+    std::vector<T>& v = particles.*c.member;
+    if (c.role == Role::Scratch || (c.role == Role::Optional && f.has(c.field)))
+      v.assign(n, T{});
+    else if (c.role == Role::Optional)
+      std::vector<T>().swap(v);
   }
 }
 
@@ -43,47 +83,38 @@ void apply_order(std::vector<T>& v, const std::vector<std::uint32_t>& order, std
   for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = v[order[k]];
   v.swap(tmp);
 }
+
+template <class T, std::size_t N>
+void reorder(Particles& particles, const Column<T> (&columns)[N],
+             const std::vector<std::uint32_t>& order, bool mid_step) {
+  std::vector<T> tmp;
+  for (const Column<T>& c : columns) {
+    std::vector<T>& v = particles.*c.member;
+    if ((c.role == Role::State || mid_step) && !v.empty()) apply_order(v, order, tmp);
+  }
+}
 }  // namespace
 
 void Particles::allocate_scratch(const FieldSet& f) {
   fields = f;
-  const std::size_t n = size();
-  for (auto* v : {&x_n, &y_n, &vx_n, &vy_n, &rho_n, &ax, &ay, &drho, &p, &psi, &volume,
-                  &p_over_psi2})
-    v->assign(n, 0.0);
-  neighbours.assign(n, 0);
-  for (auto* v : {&L00, &L01, &L10, &L11}) size_if(*v, f.gradient_correction, n);
-  size_if(rho_filtered, f.density_filter, n);
-  size_if(free_surface, f.free_surface, n);
-  // The shift magnitude (3.43) is |delta u|, so shifting needs the (3.40) average too.
-  size_if(du_x, f.free_surface || f.shifting, n);
-  size_if(du_y, f.free_surface || f.shifting, n);
-  size_if(shift_x, f.shifting, n);
-  size_if(shift_y, f.shifting, n);
-  size_if(nu, f.viscous_penalty, n);
+  allocate(*this, kDoubles, f);
+  allocate(*this, kBytes, f);
+  allocate(*this, kShorts, f);
+  allocate(*this, kWords, f);
 }
 
 void Particles::permute(const std::vector<std::uint32_t>& order, bool mid_step) {
-  std::vector<double> td;
-  for (auto* v : {&x, &y, &vx, &vy, &rho}) apply_order(*v, order, td);
   if (!body_x.empty()) {
     body_x.resize(size(), 0.0);  // particles added after the body carry no offset
     body_y.resize(size(), 0.0);
-    apply_order(body_x, order, td);
-    apply_order(body_y, order, td);
+    std::vector<double> tmp;
+    apply_order(body_x, order, tmp);
+    apply_order(body_y, order, tmp);
   }
-  std::vector<std::uint8_t> t8;
-  apply_order(phase, order, t8);
-  if (!free_surface.empty()) apply_order(free_surface, order, t8);
-  std::vector<std::uint32_t> t32;
-  apply_order(id, order, t32);
-  if (!mid_step) return;
-  for (auto* v : {&x_n, &y_n, &vx_n, &vy_n, &rho_n, &ax, &ay, &drho, &p, &psi, &volume,
-                  &p_over_psi2, &L00, &L01, &L10, &L11, &rho_filtered, &du_x, &du_y, &shift_x,
-                  &shift_y})
-    if (!v->empty()) apply_order(*v, order, td);
-  std::vector<std::uint16_t> t16;
-  apply_order(neighbours, order, t16);
+  reorder(*this, kDoubles, order, mid_step);
+  reorder(*this, kBytes, order, mid_step);
+  reorder(*this, kShorts, order, mid_step);
+  reorder(*this, kWords, order, mid_step);
 }
 
 }  // namespace slamsph

@@ -71,39 +71,123 @@ Point2 keel_position(const BodyState& s, const Point2& c) {
   return {s.x - (cs * c.x - sn * c.y), s.y - (sn * c.x + cs * c.y)};
 }
 
-RigidVelocity rigidity_constraint(const Particles& P) {
-  constexpr auto solid = static_cast<std::uint8_t>(Phase::Solid);
-  double M = 0.0, cx = 0.0, cy = 0.0;
-  for (std::size_t j = 0; j < P.size(); ++j)
-    if (P.phase[j] == solid) {
-      M += P.volume[j];
-      cx += P.volume[j] * P.x[j];
-      cy += P.volume[j] * P.y[j];
+namespace {
+
+// The keel's path, expressed for the centroid (no rotation).
+class PrescribedPath final : public MotionLaw {
+ public:
+  PrescribedPath(const PrescribedMotion& path, const Point2& centroid)
+      : path_(path), centroid_(centroid) {}
+  BodyState at(double t) const {
+    BodyState s = path_.at(t);
+    s.x += centroid_.x;
+    s.y += centroid_.y;
+    return s;
+  }
+  BodyState predict(const BodyState&, double t, double dt, const BodyLoad&) const override {
+    return at(t + 0.5 * dt);
+  }
+  BodyState correct(const BodyState&, double t, double dt, const BodyLoad&) const override {
+    return at(t + dt);
+  }
+  Point2 acceleration(const BodyLoad&) const override {
+    return {0.0, path_.vertical_acceleration()};
+  }
+  bool free() const override { return false; }
+
+ private:
+  PrescribedMotion path_;
+  Point2 centroid_;
+};
+
+// Free fall: M du/dt = F + M g, I domega/dt = T, by the particles' predictor-corrector: the half
+// step from the load at t^n, the full step (midpoint rule) from the load at the half step.
+// Vertical only unless the body may turn.
+class FreeMotion final : public MotionLaw {
+ public:
+  FreeMotion(const MassProperties& m, double gravity, bool rotation)
+      : mass_(m.mass), inertia_(m.inertia), gravity_(gravity), rotation_(rotation) {}
+  BodyState predict(const BodyState& n, double, double dt, const BodyLoad& load) const override {
+    return advance(n, dt, 0.5, load);
+  }
+  BodyState correct(const BodyState& n, double, double dt, const BodyLoad& load) const override {
+    return advance(n, dt, 1.0, load);
+  }
+  Point2 acceleration(const BodyLoad& load) const override {
+    return {rotation_ ? load.fx / mass_ : 0.0, load.fy / mass_ + gravity_};
+  }
+  bool free() const override { return true; }
+
+ private:
+  BodyState advance(const BodyState& n, double dt, double fraction, const BodyLoad& load) const {
+    const Point2 a = acceleration(load);
+    const double alpha = rotation_ ? load.torque / inertia_ : 0.0;
+    const double h = fraction * dt;
+    BodyState s = n;
+    s.vx = n.vx + h * a.x;
+    s.vy = n.vy + h * a.y;
+    s.omega = n.omega + h * alpha;
+    // Half step: r* = r^n + (dt/2) u*; full step: r^{n+1} = r^n + (dt/2)(u^n + u^{n+1}).
+    const double wn = fraction < 1.0 ? 0.0 : 0.5, ws = fraction < 1.0 ? 1.0 : 0.5;
+    s.x = n.x + h * (wn * n.vx + ws * s.vx);
+    s.y = n.y + h * (wn * n.vy + ws * s.vy);
+    s.theta = n.theta + h * (wn * n.omega + ws * s.omega);
+    return s;
+  }
+  double mass_, inertia_, gravity_;
+  bool rotation_;
+};
+
+constexpr auto kSolid = static_cast<std::uint8_t>(Phase::Solid);
+
+}  // namespace
+
+RigidBody::RigidBody(const Scene& scene, const Particles& P, double surface_y, double t)
+    : outline(wedge_outline(scene.wedge)) {
+  std::vector<Point2> body_points;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.phase[i] == kSolid) body_points.push_back({P.body_x[i], P.body_y[i]});
+  const double density =
+      scene.motion.body_density > 0.0 ? scene.motion.body_density : scene.fluid.rho0;
+  mass = mass_properties(body_points, scene.dx, density, scene.motion.body_mass);
+  sensors = face_sensors(outline, scene.sensors.count, scene.sensors.offset * scene.dx);
+  const PrescribedPath path(PrescribedMotion(scene, surface_y), mass.centroid);
+  state = path.at(t);
+  if (scene.motion.kind != MotionKind::FreeFall) {
+    motion_ = std::make_shared<PrescribedPath>(path);
+    return;
+  }
+  motion_ = std::make_shared<FreeMotion>(mass, scene.gravity, scene.motion.rotation);
+  // A free body starts where its particles are (a prepared set may put it anywhere), at rest
+  // or with the start speed, turning at the start rate if it may turn.
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.phase[i] == kSolid) {
+      state.x = P.x[i] - P.body_x[i] + mass.centroid.x;
+      state.y = P.y[i] - P.body_y[i] + mass.centroid.y;
+      break;
     }
-  RigidVelocity v;
-  if (M == 0.0) return v;
-  v.centre = {cx / M, cy / M};
-  double I = 0.0, L = 0.0, ux = 0.0, uy = 0.0;
-  for (std::size_t j = 0; j < P.size(); ++j)
-    if (P.phase[j] == solid) {
-      const double rx = P.x[j] - v.centre.x, ry = P.y[j] - v.centre.y, V = P.volume[j];
-      ux += V * P.vx[j];
-      uy += V * P.vy[j];
-      L += V * (rx * P.vy[j] - ry * P.vx[j]);
-      I += V * (rx * rx + ry * ry);
-    }
-  v.vx = ux / M;
-  v.vy = uy / M;
-  v.omega = I > 0.0 ? L / I : 0.0;
-  return v;
+  state.vx = 0.0;
+  state.vy = -scene.motion.velocity;
+  if (scene.motion.rotation) state.omega = scene.motion.angular_velocity;
 }
 
-void apply_rigid_velocity(Particles& P, const RigidVelocity& v) {
-  for (std::size_t j = 0; j < P.size(); ++j)
-    if (P.phase[j] == static_cast<std::uint8_t>(Phase::Solid)) {
-      P.vx[j] = v.vx - v.omega * (P.y[j] - v.centre.y);
-      P.vy[j] = v.vy + v.omega * (P.x[j] - v.centre.x);
-    }
+Point2 RigidBody::keel() const { return keel_position(state, mass.centroid); }
+
+void RigidBody::set_load(const BodyLoad& l) {
+  force_x = l.fx;
+  force_y = l.fy;
+  torque = l.torque;
 }
+
+void RigidBody::predict(double t, double dt) {
+  step_start_ = state;
+  state = motion_->predict(step_start_, t, dt, load());
+}
+
+void RigidBody::correct(double t, double dt) {
+  state = motion_->correct(step_start_, t, dt, load());
+}
+
+void RigidBody::place(Particles& P) const { place_body(P, state, mass.centroid); }
 
 }  // namespace slamsph

@@ -5,9 +5,20 @@
 //  - Prescribed motion (thesis chapter 4): the keel follows a closed-form vertical path.
 //  - Free fall (chapter 5): the centroid integrates M du/dt = F + M g and I domega/dt = T with the
 //    fluid's force F and moment T, by the same predictor-corrector as the particles.
+// Both are a MotionLaw behind RigidBody, through which alone the Simulation moves the body.
 // Time is measured from the keel's first contact with the still surface, negative before it.
+//
+// The thesis's rigidity constraint (5.1)-(5.3) (each solid particle moved by its own share of the
+// load, then the rigid motion closest to those velocities) is not used: with every body particle
+// carrying the same dx^2 of area, as the mass properties (5.4)-(5.5) below take it, it changes the
+// translation and rotation rates by exactly F / M and T / I, which is what the free motion
+// integrates from the total load in one sum, without per-particle accelerations of the solid.
+#include <memory>
+#include <vector>
+
 #include "solver/particles.hpp"
 #include "solver/scene.hpp"
+#include "solver/terms/body_load.hpp"
 #include "solver/wedge_geometry.hpp"
 
 namespace slamsph {
@@ -47,22 +58,54 @@ struct MassProperties {
 MassProperties mass_properties(const std::vector<Point2>& body_points, double dx, double density,
                                double mass_override);
 
-// The rigidity constraint of the thesis, (5.1)-(5.5): the rigid motion closest to the solid
-// particles' own velocities u_j, with the volumes V_j = 1 / psi_j as weights:
-//   centre r_s = sum V_j r_j / M_s,  M_s = sum V_j (5.4),  I_s = sum V_j |r_js|^2 (5.5),
-//   u_t = sum V_j u_j / M_s (5.2),  omega = sum V_j (r_js x u_j) / I_s (5.1),
-// and (5.3) sets u_i = u_t + omega x r_is. (The thesis writes u_j x r_js in (5.1); with (5.3) as
-// written that gives -omega, so the order here is the one that returns omega for a rigid field.)
-// With uniform volumes and each particle moved by its own share F_j / (rho V_j) of the fluid's
-// load, u_t and omega change by F / M and T / I: the free body's integration in Simulation is this
-// constraint applied to the load in one sum (tests/unit/test_wedge.cpp).
-struct RigidVelocity {
-  Point2 centre;
-  double vx = 0.0, vy = 0.0, omega = 0.0;
+// How the centroid moves over one predictor-corrector step from the state n at time t: to the half
+// step with the load at t^n (predict), to the full step with the load at the half step (correct).
+class MotionLaw {
+ public:
+  virtual ~MotionLaw() = default;
+  virtual BodyState predict(const BodyState& n, double t, double dt, const BodyLoad& load) const = 0;
+  virtual BodyState correct(const BodyState& n, double t, double dt, const BodyLoad& load) const = 0;
+  // The centroid's acceleration under `load` (the wall pressure's inertial term).
+  virtual Point2 acceleration(const BodyLoad& load) const = 0;
+  // Whether the motion follows from the load (else it is prescribed).
+  virtual bool free() const = 0;
 };
-RigidVelocity rigidity_constraint(const Particles& P);
-// (5.3) on the solid particles.
-void apply_rigid_velocity(Particles& P, const RigidVelocity& v);
+
+// The wedge: its outline, mass properties and face sensors, its state, the fluid's latest load, and
+// its motion. The Simulation gives it out read-only.
+class RigidBody {
+ public:
+  // The scene's wedge made of the solid particles of P (body_x, body_y), at time t.
+  RigidBody(const Scene& scene, const Particles& P, double surface_y, double t);
+
+  WedgeOutline outline;
+  MassProperties mass;
+  std::vector<FaceSensor> sensors;  // in the wedge frame
+  BodyState state;                  // of the centroid
+  double force_x = 0.0, force_y = 0.0;  // fluid force on the body per unit depth [N/m]
+  double torque = 0.0;                  // the fluid's moment about the centroid [N m/m]
+
+  bool free() const { return motion_->free(); }
+  Point2 keel() const;
+  double keel_vy() const { return state.vy + state.omega * (keel().x - state.x); }
+  // The centroid's acceleration: prescribed, or from the latest load and gravity.
+  Point2 acceleration() const { return motion_->acceleration(load()); }
+  BodyLoad load() const { return {force_x, force_y, torque}; }
+  void set_load(const BodyLoad& l);
+
+  // A step of dt from time t: to the half step (from the state at t), then to the full step.
+  void predict(double t, double dt);
+  void correct(double t, double dt);
+  // Moves the body particles of P to the current state (positions and rigid velocities).
+  void place(Particles& P) const;
+
+ private:
+  std::shared_ptr<const MotionLaw> motion_;  // immutable: shared by copies of the body
+  BodyState step_start_;
+};
+
+// The name the run record and the suites read the body by.
+using Body = RigidBody;
 
 // Moves the body particles to the state `s` (positions and velocities); `c` is the body-frame
 // centroid.

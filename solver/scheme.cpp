@@ -4,6 +4,7 @@
 #include <cmath>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 
 #include "solver/pair_loops.hpp"
 #include "solver/terms/continuity.hpp"
@@ -20,36 +21,32 @@ namespace slamsph {
 
 namespace {
 
-// A term list with the optional terms dropped at compile time.
-template <bool Filter, bool Average, bool Shift>
-struct KernelSumTerms {
+// A kernel-sum pass of a term list: its loop, and the fields its terms declare.
+template <class List>
+struct SumPass;
+template <class... Terms>
+struct SumPass<std::tuple<Terms...>> {
+  static constexpr FieldSet fields = fields_of<Terms...>();
   template <class K>
   static void run(const K& kernel, const NeighbourList& list, Particles& P, const SchemeParams& s) {
-    if constexpr (Shift) {
-      static_assert(Average, "shifting reads delta u");
-      if constexpr (Filter)
-        kernel_sum_pass<K, SchemeParams, NumberDensity, DensityFilter, VelocityAverage,
-                        ParticleShifting>(kernel, list, P, s);
-      else
-        kernel_sum_pass<K, SchemeParams, NumberDensity, VelocityAverage, ParticleShifting>(
-            kernel, list, P, s);
-    } else if constexpr (Average) {
-      if constexpr (Filter)
-        kernel_sum_pass<K, SchemeParams, NumberDensity, DensityFilter, VelocityAverage>(kernel, list,
-                                                                                        P, s);
-      else
-        kernel_sum_pass<K, SchemeParams, NumberDensity, VelocityAverage>(kernel, list, P, s);
-    } else {
-      if constexpr (Filter)
-        kernel_sum_pass<K, SchemeParams, NumberDensity, DensityFilter>(kernel, list, P, s);
-      else
-        kernel_sum_pass<K, SchemeParams, NumberDensity>(kernel, list, P, s);
-    }
+    kernel_sum_pass<K, SchemeParams, Terms...>(kernel, list, P, s);
   }
 };
 
+// A term when `On`, nothing otherwise.
+template <bool On, class Term>
+using optional_term = std::conditional_t<On, std::tuple<Term>, std::tuple<>>;
+
+// The kernel sums with the optional terms dropped at compile time.
+template <bool Filter, bool Average, bool Shift>
+using KernelSumTerms = SumPass<decltype(std::tuple_cat(
+    std::declval<std::tuple<NumberDensity>>(), std::declval<optional_term<Filter, DensityFilter>>(),
+    std::declval<optional_term<Average, VelocityAverage>>(),
+    std::declval<optional_term<Shift, ParticleShifting>>()))>;
+
 template <class K, bool Average, bool Shift>
 void sums_variant(const Scheme& scheme, Particles& P, const NeighbourList& list, bool filter_now) {
+  static_assert(Average || !Shift, "shifting reads delta u");
   const K kernel(scheme.config().h);
   if (filter_now)
     KernelSumTerms<true, Average, Shift>::run(kernel, list, P, scheme.config().params);
@@ -58,48 +55,86 @@ void sums_variant(const Scheme& scheme, Particles& P, const NeighbourList& list,
 }
 
 template <class K>
+using CorrectionPass = GradientPass<false, K, SchemeParams, std::tuple<GradientCorrection>,
+                                    std::tuple<GradientCorrection>>;
+
+template <class K>
 void correction_variant(const Scheme& scheme, Particles& P, const NeighbourList& list) {
-  GradientPass<false, K, SchemeParams, std::tuple<GradientCorrection>,
-               std::tuple<GradientCorrection>>::run(K(scheme.config().h), list, P,
-                                                    scheme.config().params);
+  CorrectionPass<K>::run(K(scheme.config().h), list, P, scheme.config().params);
 }
+
+// Walls are fixed: only their density evolves (3.34); their velocity stays zero (no slip).
+// With the correction on, the pass computes L_i (3.38) itself (GradientPass).
+template <class K, bool Corrected, bool Viscous, bool CorrectedPressure, bool Penalty,
+          bool Diffusion>
+using ForcesPass = GradientPass<
+    Corrected, K, SchemeParams,
+    std::conditional_t<Diffusion,
+                       std::tuple<Continuity, DensityDiffusion,
+                                  Momentum<Viscous, CorrectedPressure, Penalty>>,
+                       std::tuple<Continuity, Momentum<Viscous, CorrectedPressure, Penalty>>>,
+    std::tuple<Continuity>, std::conditional_t<Corrected, GradientCorrection, void>>;
 
 template <class K, bool Corrected, bool Viscous, bool CorrectedPressure, bool Penalty,
           bool Diffusion>
 void forces_variant(const Scheme& scheme, Particles& P, const NeighbourList& list) {
-  // Walls are fixed: only their density evolves (3.34); their velocity stays zero (no slip).
-  // With the correction on, the pass computes L_i (3.38) itself (GradientPass).
-  using CorrectionTerm = std::conditional_t<Corrected, GradientCorrection, void>;
-  using MomentumTerm = Momentum<Viscous, CorrectedPressure, Penalty>;
-  using FluidTerms = std::conditional_t<Diffusion,
-                                        std::tuple<Continuity, DensityDiffusion, MomentumTerm>,
-                                        std::tuple<Continuity, MomentumTerm>>;
-  GradientPass<Corrected, K, SchemeParams, FluidTerms, std::tuple<Continuity>,
-               CorrectionTerm>::run(K(scheme.config().h), list, P, scheme.config().params);
+  ForcesPass<K, Corrected, Viscous, CorrectedPressure, Penalty, Diffusion>::run(
+      K(scheme.config().h), list, P, scheme.config().params);
+}
+
+// The body's load by the force pass's own momentum term and gradients (density diffusion, a
+// continuity term, plays no part in it).
+template <class K, bool Corrected, bool Viscous, bool CorrectedPressure, bool Penalty>
+BodyLoad load_variant(const Scheme& scheme, const Particles& P, const NeighbourList& list,
+                      double ref_x, double ref_y) {
+  using Pass = GradientPass<Corrected, K, SchemeParams, std::tuple<>, std::tuple<>>;
+  return body_load_pass<Pass, Momentum<Viscous, CorrectedPressure, Penalty>>(
+      K(scheme.config().h), list, P, scheme.config().params, ref_x, ref_y);
+}
+
+// A compiled force pass, the body load that goes with it, and the fields its terms declare.
+struct ForcesChoice {
+  Scheme::PassFn run;
+  Scheme::LoadFn load;
+  FieldSet fields;
+};
+template <class K, bool Corrected, bool Viscous, bool CorrectedPressure, bool Penalty,
+          bool Diffusion>
+ForcesChoice forces_choice() {
+  using Pass = ForcesPass<K, Corrected, Viscous, CorrectedPressure, Penalty, Diffusion>;
+  return {&forces_variant<K, Corrected, Viscous, CorrectedPressure, Penalty, Diffusion>,
+          &load_variant<K, Corrected, Viscous, CorrectedPressure, Penalty>, Pass::kFields};
 }
 
 // The compiled force variants of one kernel: correction (none, continuity only, continuity and
 // pressure) x density diffusion (off, on) x viscosity (none, uniform, viscous penalty).
 template <class K, bool Corrected, bool CorrectedPressure, bool Diffusion>
-Scheme::PassFn pick_viscosity(const SchemeConfig& c) {
-  if (c.viscous_penalty)
-    return &forces_variant<K, Corrected, true, CorrectedPressure, true, Diffusion>;
-  if (c.viscosity) return &forces_variant<K, Corrected, true, CorrectedPressure, false, Diffusion>;
-  return &forces_variant<K, Corrected, false, CorrectedPressure, false, Diffusion>;
+ForcesChoice pick_viscosity(const SchemeConfig& c) {
+  if (c.viscous_penalty) return forces_choice<K, Corrected, true, CorrectedPressure, true, Diffusion>();
+  if (c.viscosity) return forces_choice<K, Corrected, true, CorrectedPressure, false, Diffusion>();
+  return forces_choice<K, Corrected, false, CorrectedPressure, false, Diffusion>();
 }
 
 template <class K, bool Corrected, bool CorrectedPressure>
-Scheme::PassFn pick_diffusion(const SchemeConfig& c) {
+ForcesChoice pick_diffusion(const SchemeConfig& c) {
   if (c.params.density_diffusion > 0.0)
     return pick_viscosity<K, Corrected, CorrectedPressure, true>(c);
   return pick_viscosity<K, Corrected, CorrectedPressure, false>(c);
 }
 
 template <class K>
-Scheme::PassFn pick_forces(const SchemeConfig& c) {
+ForcesChoice pick_forces(const SchemeConfig& c) {
   if (!c.gradient_correction) return pick_diffusion<K, false, false>(c);
   if (c.correct_pressure_gradient) return pick_diffusion<K, true, true>(c);
   return pick_diffusion<K, true, false>(c);
+}
+
+// The kernel sums of a configuration and the fields they declare (with the density filter, the
+// fields of the filtering variant, a superset of the other).
+template <class K, bool Average, bool Shift>
+FieldSet sums_fields(const SchemeConfig& c) {
+  return c.density_filter ? KernelSumTerms<true, Average, Shift>::fields
+                          : KernelSumTerms<false, Average, Shift>::fields;
 }
 
 }  // namespace
@@ -109,26 +144,25 @@ Scheme::Scheme(const SchemeConfig& config, const TaitEquationOfState& eos)
   const bool average = config.free_surface || config.shifting;
   with_kernel(config.kernel, config.h, [&](auto kernel) {
     using K = decltype(kernel);
-    if (config.shifting)
+    if (config.shifting) {
       sums_ = &sums_variant<K, true, true>;
-    else if (average)
+      fields_ = sums_fields<K, true, true>(config);
+    } else if (average) {
       sums_ = &sums_variant<K, true, false>;
-    else
+      fields_ = sums_fields<K, true, false>(config);
+    } else {
       sums_ = &sums_variant<K, false, false>;
+      fields_ = sums_fields<K, false, false>(config);
+    }
     correction_ = &correction_variant<K>;
-    forces_ = pick_forces<K>(config);
+    if (config.gradient_correction) fields_ |= CorrectionPass<K>::kFields;
+    const ForcesChoice forces = pick_forces<K>(config);
+    forces_ = forces.run;
+    load_ = forces.load;
+    fields_ |= forces.fields;
     return 0;
   });
-}
-
-FieldSet Scheme::fields() const {
-  FieldSet f;
-  f.gradient_correction = config_.gradient_correction;
-  f.density_filter = config_.density_filter;
-  f.free_surface = config_.free_surface;
-  f.shifting = config_.shifting;
-  f.viscous_penalty = config_.viscous_penalty;
-  return f;
+  if (config.free_surface) fields_ |= kFreeSurfaceDetectionFields;
 }
 
 std::uint16_t largest_neighbour_count(const Particles& P) {
@@ -195,54 +229,9 @@ EvaluationSummary Scheme::evaluate(Particles& P, const NeighbourList& list, bool
   return summary;
 }
 
-Scheme::SolidLoad Scheme::solid_force(const Particles& P, const NeighbourList& list, double ref_x,
-                                      double ref_y) const {
-  constexpr auto fluid = static_cast<std::uint8_t>(Phase::Fluid);
-  constexpr auto solid = static_cast<std::uint8_t>(Phase::Solid);
-  const bool corrected = config_.gradient_correction;
-  const bool viscous = config_.viscosity || config_.viscous_penalty;
-  const bool penalty = config_.viscous_penalty;
-  const bool corrected_pressure = corrected && config_.correct_pressure_gradient;
-  const double kv = config_.params.viscous_factor;
-  double sx = 0.0, sy = 0.0, tz = 0.0;
-  with_kernel(config_.kernel, config_.h, [&](auto kernel) {
-    const auto n = static_cast<std::int64_t>(P.size());
-#pragma omp parallel for reduction(+ : sx, sy, tz) schedule(static)
-    for (std::int64_t jj = 0; jj < n; ++jj) {
-      const auto j = static_cast<std::uint32_t>(jj);
-      if (P.phase[j] != solid) continue;
-      for (const std::uint32_t* it = list.begin(j); it != list.end(j); ++it) {
-        const std::uint32_t i = *it;
-        if (P.phase[i] != fluid) continue;
-        const double rx = P.x[i] - P.x[j], ry = P.y[i] - P.y[j];
-        const double r2 = rx * rx + ry * ry;
-        if (r2 == 0.0) continue;
-        const double r = std::sqrt(r2), f = kernel.F(r, 1.0 / r);
-        const double wx = f * rx, wy = f * ry;  // grad_i W_ij
-        double gx = wx, gy = wy;
-        if (corrected) {
-          gx = P.L00[i] * wx + P.L01[i] * wy;
-          gy = P.L10[i] * wx + P.L11[i] * wy;
-        }
-        // The same gradients as Momentum: corrected unless the pressure term is left plain.
-        const double pgx = corrected_pressure ? gx : wx, pgy = corrected_pressure ? gy : wy;
-        const double pij = P.p_over_psi2[i] + P.p_over_psi2[j];
-        double ax = -pij * pgx, ay = -pij * pgy;  // m_i times the pressure acceleration
-        if (viscous) {
-          const double Pi = ((P.vx[i] - P.vx[j]) * rx + (P.vy[i] - P.vy[j]) * ry) / r2 *
-                            P.volume[j] * (penalty ? kViscousK * P.nu[i] : kv) * P.rho[i] / P.psi[i];
-          ax += Pi * gx;
-          ay += Pi * gy;
-        }
-        // The body particle j takes -ax, -ay; its moment arm is r_j - c.
-        sx -= ax;
-        sy -= ay;
-        tz -= (P.x[j] - ref_x) * ay - (P.y[j] - ref_y) * ax;
-      }
-    }
-    return 0;
-  });
-  return SolidLoad{sx, sy, tz};
+BodyLoad Scheme::body_load(const Particles& P, const NeighbourList& list, double ref_x,
+                           double ref_y) const {
+  return load_(*this, P, list, ref_x, ref_y);
 }
 
 std::size_t detect_free_surface(Particles& P, double threshold) {

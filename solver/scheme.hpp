@@ -7,6 +7,7 @@
 #include "solver/equation_of_state.hpp"
 #include "solver/kernel.hpp"
 #include "solver/particles.hpp"
+#include "solver/terms/body_load.hpp"
 #include "solver/terms/scheme_params.hpp"
 #include "solver/terms/wall_pressure.hpp"
 
@@ -45,8 +46,8 @@ class Scheme {
   // evaluations of a step (the step rebuilds them at its half step if a particle outran the skin).
   static constexpr double kSkinOverH = 0.1;
   double list_radius() const { return support_ + kSkinOverH * config_.h; }
-  // The fields the particles must carry for this scheme.
-  FieldSet fields() const;
+  // The fields the particles must carry for this scheme: those its active terms declare.
+  FieldSet fields() const { return fields_; }
 
   // One evaluation of the right-hand side at the particles' current state: number density and
   // kernel sums, the density filter (when `filter_now`, replacing rho in place), free-surface
@@ -66,21 +67,19 @@ class Scheme {
   // (3.34) and (3.35), with L_i (3.38) computed and stored in the same pass when the correction is
   // on.
   void forces(Particles& P, const NeighbourList& list) const;
-  // The force per unit depth that the fluid exerts on the solid particles: minus the sum over
-  // fluid particles i of the pair forces m_i a_ij from their solid neighbours j in (3.35), with
-  // m_i = rho_i / psi_i, so that it is equal and opposite to what the fluid feels by construction.
-  // The moment is about the point (ref_x, ref_y).
-  struct SolidLoad {
-    double fx = 0.0, fy = 0.0, torque = 0.0;
-  };
-  SolidLoad solid_force(const Particles& P, const NeighbourList& list, double ref_x = 0.0,
-                        double ref_y = 0.0) const;
+  // The fluid's load per unit depth on the solid particles and its moment about (ref_x, ref_y),
+  // after forces(): minus the sum over fluid particles i of m_i a_i^s, a_i^s the part of i's
+  // momentum rate (3.35) from its solid neighbours, summed by the same Momentum term as forces()
+  // (solver/terms/body_load.hpp), m_i = rho_i / psi_i; equal and opposite to what the fluid feels.
+  BodyLoad body_load(const Particles& P, const NeighbourList& list, double ref_x = 0.0,
+                     double ref_y = 0.0) const;
 
  private:
   using SumFn = void (*)(const Scheme&, Particles&, const NeighbourList&, bool);
 
  public:
   using PassFn = void (*)(const Scheme&, Particles&, const NeighbourList&);
+  using LoadFn = BodyLoad (*)(const Scheme&, const Particles&, const NeighbourList&, double, double);
 
  private:
   SchemeConfig config_;
@@ -88,6 +87,8 @@ class Scheme {
   double support_;
   SumFn sums_ = nullptr;
   PassFn correction_ = nullptr, forces_ = nullptr;
+  LoadFn load_ = nullptr;
+  FieldSet fields_;
 };
 
 }  // namespace slamsph

@@ -82,98 +82,75 @@ Simulation::Simulation(const Scene& scene, Particles initial, const Box& domain)
       time_(-scene.contact_delay()),
       surface_(lattice_surface(scene)) {
   if (scene_.kind == SceneKind::Wedge) {
-    const WedgeOutline outline = wedge_outline(scene_.wedge);
-    std::vector<Point2> body_points;
-    for (std::size_t i = 0; i < P_.size(); ++i)
-      if (P_.phase[i] == static_cast<std::uint8_t>(Phase::Solid))
-        body_points.push_back({P_.body_x[i], P_.body_y[i]});
-    const double density =
-        scene_.motion.body_density > 0.0 ? scene_.motion.body_density : scene_.fluid.rho0;
-    body_.emplace(Body{PrescribedMotion(scene_, surface_),
-                       scene_.motion.kind == MotionKind::FreeFall, scene_.motion.rotation, outline,
-                       mass_properties(body_points, scene_.dx, density, scene_.motion.body_mass),
-                       face_sensors(outline, scene_.sensors.count, scene_.sensors.offset * scene_.dx),
-                       BodyState{}, 0.0, 0.0, 0.0});
-    body_->state = prescribed_state(time_);
-    if (body_->free) {
-      // A free body starts where its particles are (a prepared set may put it anywhere), at rest
-      // or with the start speed, turning at the start rate if it may turn.
-      for (std::size_t i = 0; i < P_.size(); ++i)
-        if (P_.phase[i] == static_cast<std::uint8_t>(Phase::Solid)) {
-          body_->state.x = P_.x[i] - P_.body_x[i] + body_->mass.centroid.x;
-          body_->state.y = P_.y[i] - P_.body_y[i] + body_->mass.centroid.y;
-          break;
-        }
-      body_->state.vx = 0.0;
-      body_->state.vy = -scene_.motion.velocity;
-      if (body_->rotation) body_->state.omega = scene_.motion.angular_velocity;
-    }
-    place_body(P_, body_->state, body_->mass.centroid);
+    body_.emplace(scene_, P_, surface_, time_);
+    body_->place(P_);
   }
   P_.allocate_scratch(scheme_.fields());
   grid_ = CellGrid(domain_, scheme_.list_radius());
-  update_neighbours();
   corrections_.free_surface_epsilon =
       scene_.scheme.free_surface_correction ? scene_.scheme.free_surface_epsilon : 0.0;
   corrections_.shifting = scene_.scheme.shifting;
   // Rates at t = 0, so that the first step and its dt see the initial state.
-  evaluate(false);
-  update_body_force();
+  rates(Stage::Build, false);
   initial_dt_ = stable_dt();
 }
 
-void Simulation::update_body_force() {
-  if (!body_) return;
-  const auto load = scheme_.solid_force(P_, list_, body_->state.x, body_->state.y);
-  body_->force_x = load.fx;
-  body_->force_y = load.fy;
-  body_->torque = load.torque;
-}
-
-Point2 Simulation::body_acceleration() const {
-  if (!body_) return {0.0, 0.0};
-  if (!body_->free) return {0.0, body_->prescribed.vertical_acceleration()};
-  const double M = body_->mass.mass;
-  return {body_->rotation ? body_->force_x / M : 0.0, body_->force_y / M + scene_.gravity};
-}
-
-void Simulation::evaluate(bool filter_now) {
-  const Point2 a = body_acceleration();
+void Simulation::rates(Stage stage, bool filter_now) {
+  keep_neighbours(stage);
+  // The wall pressure's inertial term takes the body's acceleration: prescribed, or from the
+  // latest load (at the half step before a step's start, at t^n within it) and gravity.
+  const Point2 a = body_ ? body_->acceleration() : Point2{0.0, 0.0};
   scheme_.evaluate(P_, list_, filter_now, a.x, a.y);
+  // The load: at t^n only where it drives the motion; at the half step always (the run records it).
+  if (body_ && (stage != Stage::StepStart || body_->free()))
+    body_->set_load(scheme_.body_load(P_, list_, body_->state.x, body_->state.y));
+  rates_current_ = true;
+  pressure_fresh_ = false;
 }
 
-BodyState Simulation::prescribed_state(double t) const {
-  // The keel's path, expressed for the centroid (no rotation).
-  BodyState s = body_->prescribed.at(t);
-  s.x += body_->mass.centroid.x;
-  s.y += body_->mass.centroid.y;
-  return s;
+void Simulation::keep_neighbours(Stage stage) {
+  // The lists reach a skin beyond the support: while no particle has moved half of it since they
+  // were built, no pair can have come within the support unseen, and they are kept (Verlet).
+  const double half_skin = 0.5 * Scheme::kSkinOverH * h_;
+  switch (stage) {
+    case Stage::Build:
+      update_neighbours();
+      return;
+    case Stage::StepStart: {
+      // Rebuilt one step early (the last step's growth ahead), so that the half step seldom
+      // needs it.
+      const double d = displacement_since_build();
+      const double growth = d - displacement_at_step_start_;
+      if (d + growth > half_skin) {
+        update_neighbours();
+        displacement_at_step_start_ = 0.0;
+      } else {
+        displacement_at_step_start_ = d;
+      }
+      return;
+    }
+    case Stage::HalfStep:
+      // Two particles that each moved less than half the skin since the build cannot have come
+      // within the support unseen; otherwise the half-step evaluation gets lists of its own.
+      if (displacement_since_build() > half_skin) {
+        update_neighbours(true);
+        displacement_at_step_start_ = 0.0;
+        ++mid_step_rebuilds_;
+      }
+      return;
+  }
 }
 
-// Free fall: M du/dt = F + M g, I domega/dt = T, by the particles' predictor-corrector: the half
-// step from the loads at t^n, the full step (midpoint rule) from the loads at the half step.
-BodyState Simulation::free_body_step(const BodyState& n, double dt, double fraction) const {
-  const Body& b = *body_;
-  const double M = b.mass.mass;
-  BodyState s = n;
-  const double ax = b.rotation ? b.force_x / M : 0.0;  // vertical only unless it may turn
-  const double ay = b.force_y / M + scene_.gravity;
-  const double alpha = b.rotation ? b.torque / b.mass.inertia : 0.0;
-  const double h = fraction * dt;
-  s.vx = n.vx + h * ax;
-  s.vy = n.vy + h * ay;
-  s.omega = n.omega + h * alpha;
-  // Half step: r* = r^n + (dt/2) u*; full step: r^{n+1} = r^n + (dt/2)(u^n + u^{n+1}).
-  const double wn = fraction < 1.0 ? 0.0 : 0.5, ws = fraction < 1.0 ? 1.0 : 0.5;
-  s.x = n.x + h * (wn * n.vx + ws * s.vx);
-  s.y = n.y + h * (wn * n.vy + ws * s.vy);
-  s.theta = n.theta + h * (wn * n.omega + ws * s.omega);
-  return s;
+void Simulation::fresh_pressure() const {
+  if (pressure_fresh_) return;
+  scheme_.pressure(P_);
+  pressure_fresh_ = true;
 }
 
 std::vector<ProbeReading> Simulation::sensor_readings() const {
   std::vector<ProbeReading> out;
   if (!body_) return out;
+  fresh_pressure();
   const Point2 keel = body_->keel();
   const double cs = std::cos(body_->state.theta), sn = std::sin(body_->state.theta);
   for (const FaceSensor& s : body_->sensors)
@@ -222,53 +199,40 @@ double Simulation::stable_dt() const {
   return dt;
 }
 
+// Section 3.7: the rates at t^n, the step dt from them, the predictor to the half step, the rates
+// there, the corrector to t^{n+1}.
 Health Simulation::step() {
-  // The rates at t^n: from the constructor on the first step, from a fresh evaluation after the
-  // re-sort on later ones (the corrector leaves the particles at t^{n+1} without rates).
   const bool filter_now = scene_.scheme.density_filter_interval > 0 &&
                           (steps_ + 1) % scene_.scheme.density_filter_interval == 0;
-  // The lists reach a skin beyond the support: while no particle has moved half of it since they
-  // were built, no pair can have come within the support unseen, and they are kept (Verlet).
-  const double half_skin = 0.5 * Scheme::kSkinOverH * h_;
-  if (steps_ > 0) {
-    // Rebuilt one step early (the last step's growth ahead), so that the half step seldom needs it.
-    const double d = displacement_since_build();
-    const double growth = d - displacement_at_step_start_;
-    if (d + growth > half_skin) {
-      update_neighbours();
-      displacement_at_step_start_ = 0.0;
-    } else {
-      displacement_at_step_start_ = d;
-    }
-    evaluate(filter_now);
-    if (body_ && body_->free) update_body_force();  // the loads at t^n
-  }
-  const BodyState body_n = body_ ? body_->state : BodyState{};
+  // The constructor's rates on the first step; the corrector leaves the particles at t^{n+1}
+  // without rates.
+  if (!rates_current_) rates(Stage::StepStart, filter_now);
   const double dt = stable_dt();
-  store_step_start(P_);
-  // Two particles that each moved less than half the skin since the build cannot have come within
-  // the support unseen; otherwise the half-step evaluation gets lists of its own.
-  predictor_half_step(P_, dt, corrections_);
-  if (body_) {
-    body_->state = body_->free ? free_body_step(body_n, dt, 0.5) : prescribed_state(time_ + 0.5 * dt);
-    place_body(P_, body_->state, body_->mass.centroid);
-  }
-  if (displacement_since_build() > half_skin) {
-    update_neighbours(true);
-    displacement_at_step_start_ = 0.0;
-    ++mid_step_rebuilds_;
-  }
-  evaluate(filter_now);
-  update_body_force();  // at the half step, where the corrector's rates are
-  corrector_full_step(P_, dt, corrections_);
-  time_ += dt;
-  if (body_) {
-    body_->state = body_->free ? free_body_step(body_n, dt, 1.0) : prescribed_state(time_);
-    place_body(P_, body_->state, body_->mass.centroid);
-  }
+  predict(dt);
+  rates(Stage::HalfStep, filter_now);
+  correct(dt);
   last_dt_ = dt;
   ++steps_;
   return check_health(dt);
+}
+
+void Simulation::predict(double dt) {
+  store_step_start(P_);
+  predictor_half_step(P_, dt, corrections_);
+  if (!body_) return;
+  body_->predict(time_, dt);
+  body_->place(P_);
+}
+
+void Simulation::correct(double dt) {
+  corrector_full_step(P_, dt, corrections_);
+  if (body_) {
+    body_->correct(time_, dt);
+    body_->place(P_);
+  }
+  time_ += dt;
+  rates_current_ = false;
+  pressure_fresh_ = false;
 }
 
 Diagnostics Simulation::diagnostics() const {
@@ -346,6 +310,7 @@ Health Simulation::check_health(double dt) const {
 }
 
 ProbeReading Simulation::probe(double x, double y, SensorReading reading) const {
+  fresh_pressure();
   // Weighted moments of the fluid in reach about the point: offsets d_j = x_j - x, weights W V_j.
   double w = 0.0, pw = 0.0, mx = 0.0, my = 0.0, mxx = 0.0, mxy = 0.0, myy = 0.0, px = 0.0, py = 0.0;
   IndexRange ranges[3];

@@ -48,21 +48,6 @@ struct ProbeReading {
   double linear = 0.0;
 };
 
-// A wedge scene's body: its motion, mass properties and pressure sensors.
-struct Body {
-  PrescribedMotion prescribed;  // the path of prescribed motions; the start of a free fall
-  bool free = false;            // free fall: integrated from the fluid's force and gravity
-  bool rotation = false;        // free fall with rotation (else vertical only)
-  WedgeOutline outline;
-  MassProperties mass;
-  std::vector<FaceSensor> sensors;  // in the wedge frame
-  BodyState state;                  // of the centroid
-  double force_x = 0.0, force_y = 0.0;  // fluid force on the body per unit depth [N/m]
-  double torque = 0.0;                  // the fluid's moment about the centroid [N m/m]
-  Point2 keel() const { return keel_position(state, mass.centroid); }
-  double keel_vy() const { return state.vy + state.omega * (keel().x - state.x); }
-};
-
 struct Health {
   Failure failure = Failure::None;
   std::string diagnosis;  // one line naming what went wrong, where and when
@@ -77,8 +62,17 @@ class Simulation {
   Simulation(const Scene& scene, Particles initial, const Box& domain);
 
   const Scene& scene() const { return scene_; }
-  const Particles& particles() const { return P_; }
-  Particles& particles() { return P_; }
+  // The particles, with the pressure consistent with the density (3.33) of the current state.
+  const Particles& particles() const {
+    fresh_pressure();
+    return P_;
+  }
+  // The same for changing them: what the caller then writes is the caller's (the pressure is made
+  // consistent before, and left as the caller leaves it).
+  Particles& particles() {
+    fresh_pressure();
+    return P_;
+  }
   const Scheme& scheme() const { return scheme_; }
   const CellGrid& grid() const { return grid_; }
   const NeighbourList& neighbours() const { return list_; }
@@ -91,14 +85,14 @@ class Simulation {
   // One predictor-corrector step (section 3.7); returns the health after it.
   Health step();
   Diagnostics diagnostics() const;
-  // Pressure from the current density (3.33): the corrector leaves p at the half step, so output
-  // calls this first to report p consistent with rho at t^{n+1}.
-  void refresh_pressure() { scheme_.pressure(P_); }
+  // The pressure from the current density (3.33). Every reader of p here (particles(), probe(),
+  // sensor_readings()) makes it so itself; calling it is harmless, a no-op when p is fresh.
+  void refresh_pressure() { fresh_pressure(); }
   // The fluid pressure at a point, read as asked (Shepard unless stated).
   ProbeReading probe(double x, double y, SensorReading reading = SensorReading::Shepard) const;
   double probe_pressure(double x, double y) const { return probe(x, y).pressure; }
   // The wedge, when the scene has one.
-  const Body* body() const { return body_ ? &*body_ : nullptr; }
+  const RigidBody* body() const { return body_ ? &*body_ : nullptr; }
   // The sensor readings of the wedge at its current position.
   std::vector<ProbeReading> sensor_readings() const;
   // The still surface (the lattice's): z = y - surface is the height above it.
@@ -118,12 +112,27 @@ class Simulation {
   std::uint64_t count_pairs() const;
 
  private:
+  // The evaluations of a step: at its start (t^n) and at its half step; Build is the constructor's.
+  enum class Stage { Build, StepStart, HalfStep };
+  // The rates of (3.34)-(3.35) at the current state, with what they need kept up first: the
+  // neighbour lists for the particles where they are now, and after them the body's load.
+  void rates(Stage stage, bool filter_now);
+  void keep_neighbours(Stage stage);
+  // The predictor (to t^{n+1/2}) and the corrector (to t^{n+1}), particles and body together.
+  void predict(double dt);
+  void correct(double dt);
+  // p from rho (3.33) unless it already is: after an evaluation the wall and body particles hold
+  // the extrapolated pressure, and after a step p is that of the half step.
+  void fresh_pressure() const;
   Health check_health(double dt) const;
   Scene scene_;
   double h_;
   TaitEquationOfState eos_;
   Scheme scheme_;
-  Particles P_;
+  // Mutable for the pressure alone, a cache of the density that readers refresh (fresh_pressure).
+  mutable Particles P_;
+  mutable bool pressure_fresh_ = false;
+  bool rates_current_ = false;  // the rates are those of the current state
   CellGrid grid_;
   NeighbourList list_;
   Box domain_;
@@ -133,14 +142,7 @@ class Simulation {
   std::vector<double> x_built_, y_built_;  // positions at the last list build
   double displacement_at_step_start_ = 0.0;  // displacement_since_build() when the step began
   double surface_;
-  std::optional<Body> body_;
-  void update_body_force();
-  // The body's acceleration (for the wall pressure's inertial term): prescribed, or from the
-  // latest fluid load and gravity for a free body.
-  Point2 body_acceleration() const;
-  void evaluate(bool filter_now);
-  BodyState prescribed_state(double t) const;
-  BodyState free_body_step(const BodyState& n, double dt, double fraction) const;
+  std::optional<RigidBody> body_;
 };
 
 }  // namespace slamsph

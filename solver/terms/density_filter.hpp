@@ -15,6 +15,7 @@
 namespace slamsph {
 
 struct DensityFilter {
+  static constexpr FieldSet kFields{Field::DensityFilter};
   double rho_w = 0.0, w = 0.0;
   DensityFilter(const Particles&, std::uint32_t, const SchemeParams&) {}
   void pair(const Particles& P, const KernelPair& q) {

@@ -12,6 +12,7 @@
 namespace slamsph {
 
 struct VelocityAverage {
+  static constexpr FieldSet kFields{Field::VelocityAverage};
   double ux, uy, dx = 0.0, dy = 0.0, w = 0.0;
   VelocityAverage(const Particles& P, std::uint32_t i, const SchemeParams&)
       : ux(P.vx[i]), uy(P.vy[i]) {}
@@ -25,6 +26,9 @@ struct VelocityAverage {
     P.du_y[i] = dy / w;
   }
 };
+
+// What detect_free_surface() writes.
+inline constexpr FieldSet kFreeSurfaceDetectionFields{Field::FreeSurface};
 
 // The largest neighbour count in the domain: the reference of the 65 % rule.
 std::uint16_t largest_neighbour_count(const Particles& P);

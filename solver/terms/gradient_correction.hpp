@@ -17,6 +17,7 @@ namespace slamsph {
 
 struct GradientCorrection {
   static constexpr double kMinDeterminant = 0.1;
+  static constexpr FieldSet kFields{Field::GradientCorrection};
   double m00 = 0.0, m01 = 0.0, m10 = 0.0, m11 = 0.0;
   GradientCorrection(const Particles&, std::uint32_t, const SchemeParams&) {}
   void pair(const Particles& P, const GradientPair& q) {

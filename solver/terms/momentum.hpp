@@ -9,6 +9,7 @@
 
 #include "solver/pair_loops.hpp"
 #include "solver/terms/scheme_params.hpp"
+#include "solver/terms/viscous_penalty.hpp"
 
 namespace slamsph {
 
@@ -21,30 +22,49 @@ namespace slamsph {
 template <bool Viscous, bool CorrectedPressure = true, bool Penalty = false>
 struct Momentum {
   static_assert(Viscous || !Penalty, "the viscous penalty is a viscous term");
+  static constexpr FieldSet kFields = Penalty ? kViscousPenaltyFields : FieldSet{};
   double ux, uy, pi_term, px = 0.0, py = 0.0, vx = 0.0, vy = 0.0;
   double viscous_factor, gravity;
   Momentum(const Particles& P, std::uint32_t i, const SchemeParams& s)
       : ux(P.vx[i]), uy(P.vy[i]), pi_term(P.p_over_psi2[i]),
         viscous_factor(Penalty ? kViscousK * P.nu[i] : s.viscous_factor), gravity(s.gravity) {}
-  void pair(const Particles& P, const GradientPair& q) {
+  // One neighbour's part of the sums: (p_i / psi_i^2 + p_j / psi_j^2) grad W and Pi_ij grad W V_j.
+  struct PairSums {
+    double px = 0.0, py = 0.0, vx = 0.0, vy = 0.0;
+  };
+  PairSums pair_sums(const Particles& P, const GradientPair& q) const {
+    PairSums c;
     const double pij = pi_term + P.p_over_psi2[q.j];
     if constexpr (CorrectedPressure) {
-      px += pij * q.gx;
-      py += pij * q.gy;
+      c.px = pij * q.gx;
+      c.py = pij * q.gy;
     } else {
-      px += pij * q.wx;
-      py += pij * q.wy;
+      c.px = pij * q.wx;
+      c.py = pij * q.wy;
     }
     if constexpr (Viscous) {
       const double Pi = ((ux - P.vx[q.j]) * q.rx + (uy - P.vy[q.j]) * q.ry) * q.inv_r2 * P.volume[q.j];
-      vx += Pi * q.gx;
-      vy += Pi * q.gy;
+      c.vx = Pi * q.gx;
+      c.vy = Pi * q.gy;
+    }
+    return c;
+  }
+  void add(const PairSums& c) {
+    px += c.px;
+    py += c.py;
+    if constexpr (Viscous) {
+      vx += c.vx;
+      vy += c.vy;
     }
   }
+  void pair(const Particles& P, const GradientPair& q) { add(pair_sums(P, q)); }
+  // The rate of a pressure sum and a viscous sum (one component), gravity aside.
+  double rate(const Particles& P, std::uint32_t i, double pressure_sum, double viscous_sum) const {
+    return -P.psi[i] / P.rho[i] * pressure_sum + viscous_factor * viscous_sum;
+  }
   void store(Particles& P, std::uint32_t i) const {
-    const double s = -P.psi[i] / P.rho[i];
-    P.ax[i] = s * px + viscous_factor * vx;
-    P.ay[i] = s * py + viscous_factor * vy + gravity;
+    P.ax[i] = rate(P, i, px, vx);
+    P.ay[i] = rate(P, i, py, vy) + gravity;
   }
 };
 

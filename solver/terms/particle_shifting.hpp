@@ -19,6 +19,7 @@ struct ParticleShifting {
   ParticleShifting(const Particles&, std::uint32_t, const SchemeParams& s)
       : coefficient(s.shifting_coefficient) {}
   static constexpr bool kUsesInvR3 = true;
+  static constexpr FieldSet kFields{Field::Shifting, Field::VelocityAverage};  // reads delta u
   void pair(const Particles&, const KernelPair& q) {
     // Self and coincident particles have no direction and list entries beyond the support add
     // none: inv_r3 is zero for them, and they are not counted in r0.

@@ -14,6 +14,9 @@
 
 namespace slamsph {
 
+// What viscous_penalty_viscosity() writes and the viscous term then reads.
+inline constexpr FieldSet kViscousPenaltyFields{Field::ViscousPenalty};
+
 // nu from the solid colour by (4.3).
 inline double penalty_viscosity(double solid_colour, double nu_fluid, double nu_solid) {
   return 1.0 / (solid_colour / nu_solid + (1.0 - solid_colour) / nu_fluid);

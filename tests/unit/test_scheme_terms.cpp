@@ -412,7 +412,7 @@ TEST(ViscousPenalty, ViscosityRisesTowardsTheSolidAndIsTheFluidsBeyondTheSupport
   c.solid_viscosity = ns;
   c.params.viscous_factor = 8.0 * nf;
   const Scheme scheme(c, kEos);
-  EXPECT_TRUE(scheme.fields().viscous_penalty);
+  EXPECT_TRUE(scheme.fields().has(Field::ViscousPenalty));
   P.allocate_scratch(scheme.fields());
   ASSERT_EQ(P.nu.size(), P.size());
   const NeighbourList list = sorted_neighbour_list(P, lattice_box(n, dx), scheme);
@@ -529,4 +529,51 @@ TEST(DensityDiffusion, ExchangesDensityBetweenFluidPairsOnlyAndConservesItsVolum
       EXPECT_EQ(with_dense_walls[i], rate[i]);
     }
   }
+}
+
+TEST(BodyLoad, IsMinusTheFluidsForceAndMomentFromTheBody) {
+  // Fluid around a solid block, with disturbed densities, and no gravity, viscosity or gradient
+  // correction: the fluid-fluid pairs of (3.35) are then equal, opposite and central, so the
+  // fluid's total force sum m_i a_i (m_i = rho_i / psi_i) and its moment about any point are those
+  // the body exerts on it. The body's load must be their negatives, to round-off.
+  const int n = 24;
+  const double dx = 0.01;
+  Particles P = square_lattice(n, dx, 0.2);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    P.rho[i] = 1000.0 * (1.0 + 0.003 * u(rng));
+    // A block off-centre in x, so that the moment is not zero by symmetry.
+    if (P.x[i] > 0.06 && P.x[i] < 0.13 && P.y[i] > 0.08 && P.y[i] < 0.16)
+      P.phase[i] = static_cast<std::uint8_t>(Phase::Solid);
+  }
+  SchemeConfig c = quintic_config(dx);
+  c.gradient_correction = false;
+  c.correct_pressure_gradient = false;
+  c.viscosity = false;
+  c.free_surface = false;
+  c.shifting = false;
+  c.extrapolated_wall_pressure = false;
+  const Scheme scheme(c, kEos);
+  P.allocate_scratch(scheme.fields());
+  const NeighbourList list = sorted_neighbour_list(P, lattice_box(n, dx), scheme);
+  scheme.evaluate(P, list, false);
+  const double cx = 0.1, cy = 0.12;
+  double fx = 0.0, fy = 0.0, tz = 0.0, scale = 0.0, moment_scale = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.phase[i] != static_cast<std::uint8_t>(Phase::Fluid)) continue;
+    const double m = P.rho[i] / P.psi[i];
+    fx += m * P.ax[i];
+    fy += m * P.ay[i];
+    tz += m * ((P.x[i] - cx) * P.ay[i] - (P.y[i] - cy) * P.ax[i]);
+    scale += m * std::hypot(P.ax[i], P.ay[i]);
+    moment_scale += m * std::hypot(P.x[i] - cx, P.y[i] - cy) * std::hypot(P.ax[i], P.ay[i]);
+  }
+  const BodyLoad load = scheme.body_load(P, list, cx, cy);
+  // Not vacuous: the body's share is a sizeable part of the fluid's forces.
+  EXPECT_GT(std::hypot(load.fx, load.fy), 1e-3 * scale);
+  EXPECT_GT(std::abs(load.torque), 1e-4 * moment_scale);
+  EXPECT_NEAR(load.fx, -fx, 1e-12 * scale);
+  EXPECT_NEAR(load.fy, -fy, 1e-12 * scale);
+  EXPECT_NEAR(load.torque, -tz, 1e-12 * moment_scale);
 }

@@ -146,75 +146,8 @@ TEST(Wedge, TankScenesCarryNoBody) {
   EXPECT_EQ(sim.particles().count(Phase::Solid), 0u);
   EXPECT_TRUE(sim.sensor_readings().empty());
   // Nor the viscous penalty's per-particle viscosity.
-  EXPECT_FALSE(sim.particles().fields.viscous_penalty);
+  EXPECT_FALSE(sim.particles().fields.has(Field::ViscousPenalty));
   EXPECT_TRUE(sim.particles().nu.empty());
-}
-
-TEST(RigidityConstraint, ReturnsTheRigidMotionOfARigidVelocityField) {
-  // (5.1)-(5.5) on particles that already move rigidly, with unequal volumes: the translation and
-  // rotation come back exactly (to round-off), about the volume centroid.
-  Particles P;
-  const double ux = 0.8, uy = -1.7, w = 2.3;
-  double M = 0.0, cx = 0.0, cy = 0.0;
-  for (int k = 0; k < 40; ++k) {
-    const double x = 0.3 + 0.01 * (k % 8), y = 0.5 + 0.013 * (k / 8);
-    P.add(x, y, 1000.0, Phase::Solid);
-    P.add(x + 1.0, y, 1000.0, Phase::Fluid);  // fluid particles are not part of the body
-  }
-  P.volume.assign(P.size(), 0.0);
-  for (std::size_t j = 0; j < P.size(); ++j) {
-    P.volume[j] = 1e-4 * (1.0 + 0.5 * std::sin(3.0 * static_cast<double>(j)));
-    if (P.phase[j] != static_cast<std::uint8_t>(Phase::Solid)) continue;
-    M += P.volume[j];
-    cx += P.volume[j] * P.x[j];
-    cy += P.volume[j] * P.y[j];
-  }
-  cx /= M;
-  cy /= M;
-  for (std::size_t j = 0; j < P.size(); ++j) {
-    P.vx[j] = ux - w * (P.y[j] - cy);
-    P.vy[j] = uy + w * (P.x[j] - cx);
-  }
-  const RigidVelocity v = rigidity_constraint(P);
-  EXPECT_NEAR(v.centre.x, cx, 1e-14);
-  EXPECT_NEAR(v.centre.y, cy, 1e-14);
-  EXPECT_NEAR(v.vx, ux, 1e-13);
-  EXPECT_NEAR(v.vy, uy, 1e-13);
-  EXPECT_NEAR(v.omega, w, 1e-12);
-}
-
-TEST(RigidityConstraint, ProjectingPerParticleLoadsEqualsIntegratingTheNetLoad) {
-  // Each body particle of the wedge accelerated by its own share F_j of a load (uniform volumes
-  // dx^2, density rho): the constraint's change of u_t and omega is F / M and T / I with the mass
-  // properties (5.4)-(5.5) the free body integrates. Arbitrary F_j (fixed formula), one step dt.
-  const double dx = 0.02, rho = 1676.0, dt = 1e-4;
-  const WedgeOutline outline = wedge_outline(wedge_scene().wedge);
-  std::vector<Point2> pts = wedge_particles(outline, dx, 0);
-  Particles P;
-  for (const Point2& b : pts) P.add(b.x, b.y, rho, Phase::Solid);
-  P.volume.assign(P.size(), dx * dx);
-  const MassProperties mp = mass_properties(pts, dx, rho, 0.0);
-  double Fx = 0.0, Fy = 0.0, T = 0.0;
-  for (std::size_t j = 0; j < P.size(); ++j) {
-    const double fx = 3.0 * std::cos(7.0 * P.x[j]) + 1.0, fy = 40.0 * std::sin(11.0 * P.y[j]) + 5.0;
-    Fx += fx;
-    Fy += fy;
-    T += (P.x[j] - mp.centroid.x) * fy - (P.y[j] - mp.centroid.y) * fx;
-    const double m = rho * P.volume[j];
-    P.vx[j] = dt * fx / m;  // from rest
-    P.vy[j] = dt * fy / m;
-  }
-  const RigidVelocity v = rigidity_constraint(P);
-  EXPECT_NEAR(v.centre.x, mp.centroid.x, 1e-12);
-  EXPECT_NEAR(v.centre.y, mp.centroid.y, 1e-12);
-  EXPECT_NEAR(v.vx, dt * Fx / mp.mass, 1e-12 * std::abs(dt * Fx / mp.mass) + 1e-16);
-  EXPECT_NEAR(v.vy, dt * Fy / mp.mass, 1e-12 * std::abs(dt * Fy / mp.mass));
-  EXPECT_NEAR(v.omega, dt * T / mp.inertia, 1e-10 * std::abs(dt * T / mp.inertia));
-  // (5.3) then moves every particle rigidly: a second projection changes nothing.
-  apply_rigid_velocity(P, v);
-  const RigidVelocity again = rigidity_constraint(P);
-  EXPECT_NEAR(again.vx, v.vx, 1e-15);
-  EXPECT_NEAR(again.omega, v.omega, 1e-12 * std::abs(v.omega));
 }
 
 TEST(NeighbourListReuse, EveryPairWithinTheSupportIsListedWhileTheListsAreKept) {
@@ -314,7 +247,7 @@ TEST(WedgeFromCaseFile, FreeFallOfAnyDeadriseBreadthMassAndSpeed) {
       load_scene(std::string(SLAMSPH_SOURCE_DIR) + "/verification/cases/free_fall/wedge_free_fall.toml", ov);
   Simulation sim(s);
   ASSERT_NE(sim.body(), nullptr);
-  EXPECT_TRUE(sim.body()->free);
+  EXPECT_TRUE(sim.body()->free());
   EXPECT_EQ(sim.body()->mass.mass, 57.5);
   const double y0 = sim.body()->keel().y, t0 = sim.time();
   EXPECT_NEAR(y0 - sim.surface(), 0.2, 1e-12);
