@@ -15,6 +15,7 @@
 #include "solver/run.hpp"
 #include "solver/run_file.hpp"
 #include "solver/scene.hpp"
+#include "solver/scene_physics.hpp"
 #include "solver/version.hpp"
 #ifdef SLAMSPH_HAVE_VERIFICATION
 #include <filesystem>
@@ -52,7 +53,7 @@ int run_command(const std::string& case_file, const std::vector<std::string>& se
     return 2;
   }
   if (!quiet)
-    for (const std::string& note : scene.advisories()) std::cerr << "slamsph: note: " << note << "\n";
+    for (const std::string& note : slamsph::advisories(scene, slamsph::resolve(scene))) std::cerr << "slamsph: note: " << note << "\n";
   slamsph::RunOptions options;
   options.out_dir = out;
   options.threads = threads;

@@ -4,17 +4,19 @@
 #include <cmath>
 #include <cstdint>
 
+#include "solver/scene_physics.hpp"
+
 namespace slamsph {
 
 PrescribedMotion::PrescribedMotion(const Scene& scene, double surface_y)
-    : kind_(scene.motion.kind), keel_x_(scene.wedge_keel_x()), surface_y_(surface_y),
-      v_contact_(scene.motion.velocity), acceleration_(0.0) {
+    : kind_(scene.wedge->motion.kind), keel_x_(resolve(scene).keel_x), surface_y_(surface_y),
+      v_contact_(scene.wedge->motion.velocity), acceleration_(0.0) {
   if (kind_ != MotionKind::ConstantVelocity) {
     // Constant acceleration, or a free fall in air before contact at g.
-    acceleration_ = kind_ == MotionKind::FreeFall ? std::abs(scene.gravity) : scene.motion.acceleration;
+    acceleration_ = kind_ == MotionKind::FreeFall ? std::abs(scene.gravity) : scene.wedge->motion.acceleration;
     // Speed after falling the drop height a from v0: v^2 = v0^2 + 2 acc a.
-    const double v0 = scene.motion.velocity;
-    v_contact_ = std::sqrt(std::max(0.0, v0 * v0 + 2.0 * acceleration_ * scene.wedge.drop_height));
+    const double v0 = scene.wedge->motion.velocity;
+    v_contact_ = std::sqrt(std::max(0.0, v0 * v0 + 2.0 * acceleration_ * scene.wedge->geometry.drop_height));
   }
 }
 
@@ -143,21 +145,21 @@ constexpr auto kSolid = static_cast<std::uint8_t>(Phase::Solid);
 }  // namespace
 
 RigidBody::RigidBody(const Scene& scene, const Particles& P, double surface_y, double t)
-    : outline(wedge_outline(scene.wedge)) {
+    : outline(wedge_outline(scene.wedge->geometry)) {
   std::vector<Point2> body_points;
   for (std::size_t i = 0; i < P.size(); ++i)
     if (P.phase[i] == kSolid) body_points.push_back({P.body_x[i], P.body_y[i]});
   const double density =
-      scene.motion.body_density > 0.0 ? scene.motion.body_density : scene.fluid.rho0;
-  mass = mass_properties(body_points, scene.dx, density, scene.motion.body_mass);
-  sensors = face_sensors(outline, scene.sensors.count, scene.sensors.offset * scene.dx);
+      scene.wedge->motion.body_density > 0.0 ? scene.wedge->motion.body_density : scene.fluid.rho0;
+  mass = mass_properties(body_points, scene.dx, density, scene.wedge->motion.body_mass);
+  sensors = face_sensors(outline, scene.wedge->sensors.count, scene.wedge->sensors.offset * scene.dx);
   const PrescribedPath path(PrescribedMotion(scene, surface_y), mass.centroid);
   state = path.at(t);
-  if (scene.motion.kind != MotionKind::FreeFall) {
+  if (scene.wedge->motion.kind != MotionKind::FreeFall) {
     motion_ = std::make_shared<PrescribedPath>(path);
     return;
   }
-  motion_ = std::make_shared<FreeMotion>(mass, scene.gravity, scene.motion.rotation);
+  motion_ = std::make_shared<FreeMotion>(mass, scene.gravity, scene.wedge->motion.rotation);
   // A free body starts where its particles are (a prepared set may put it anywhere), at rest
   // or with the start speed, turning at the start rate if it may turn.
   for (std::size_t i = 0; i < P.size(); ++i)
@@ -167,8 +169,8 @@ RigidBody::RigidBody(const Scene& scene, const Particles& P, double surface_y, d
       break;
     }
   state.vx = 0.0;
-  state.vy = -scene.motion.velocity;
-  if (scene.motion.rotation) state.omega = scene.motion.angular_velocity;
+  state.vy = -scene.wedge->motion.velocity;
+  if (scene.wedge->motion.rotation) state.omega = scene.wedge->motion.angular_velocity;
 }
 
 Point2 RigidBody::keel() const { return keel_position(state, mass.centroid); }

@@ -104,9 +104,6 @@ class RigidBody {
   BodyState step_start_;
 };
 
-// The name the run record and the suites read the body by.
-using Body = RigidBody;
-
 // Moves the body particles to the state `s` (positions and velocities); `c` is the body-frame
 // centroid.
 void place_body(Particles& P, const BodyState& s, const Point2& c);

@@ -50,8 +50,7 @@ std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
-void snapshot(RunFile& file, Simulation& sim) {
-  sim.refresh_pressure();
+void snapshot(RunFile& file, const Simulation& sim) {
   const Particles& P = sim.particles();
   SnapshotView v;
   v.time = sim.time();
@@ -84,17 +83,18 @@ void open_record(RunFile& file, const Scene& scene, int threads) {
 }
 
 // The numbers the run derived from its scene, and the body's, once the simulation is built.
-void record_derived(RunFile& file, const Scene& scene, const Simulation& sim) {
+void record_derived(RunFile& file, const Simulation& sim) {
   const Particles& P = sim.particles();
   file.set_attribute("particles", static_cast<std::int64_t>(P.size()));
   file.set_attribute("fluid_particles", static_cast<std::int64_t>(P.count(Phase::Fluid)));
-  file.set_attribute("smoothing_length", sim.smoothing_length());
-  file.set_attribute("sound_speed", scene.sound_speed());
+  const DerivedQuantities& d = sim.derived();
+  file.set_attribute("smoothing_length", d.smoothing_length);
+  file.set_attribute("sound_speed", d.sound_speed);
   file.set_attribute("tait_b", sim.scheme().eos().B);
   file.set_attribute("first_dt", sim.initial_dt());
-  file.set_attribute("entry_speed", scene.entry_speed());
-  file.set_attribute("contact_delay_s", scene.contact_delay());
-  if (const Body* b = sim.body()) {
+  file.set_attribute("entry_speed", d.entry_speed);
+  file.set_attribute("contact_delay_s", d.contact_delay);
+  if (const RigidBody* b = sim.body()) {
     std::vector<double> arcs;
     for (const auto& s : b->sensors) arcs.push_back(s.arc);
     file.set_attribute("sensor_arc_lengths", arcs);
@@ -111,8 +111,7 @@ class SeriesRecord {
   SeriesRecord(RunFile& file, const Simulation& sim) : file_(file), layout_(sim) {
     file_.define_series(layout_.names());
   }
-  void append(Simulation& sim) {
-    sim.refresh_pressure();
+  void append(const Simulation& sim) {
     const RowState state(sim);
     file_.append_series(layout_.row(state));
     largest_speed_ = std::max(largest_speed_, state.diagnostics.max_speed);
@@ -177,11 +176,7 @@ Health run_loop(Simulation& sim, const Scene& scene, const RunOptions& options, 
   series.append(sim);
   const double start = sim.time();  // negative when the wedge starts above the water
   SnapshotSchedule snapshots(file, sim, scene.output.snapshot_interval);
-  const auto observe = [&] {
-    if (!options.observe) return true;
-    sim.refresh_pressure();
-    return options.observe(sim);
-  };
+  const auto observe = [&] { return !options.observe || options.observe(sim); };
   Health health;
   bool observing = observe();
   const double end = scene.run.end_time;
@@ -233,9 +228,9 @@ double estimated_particles(const Scene& scene) {
   const double nx = std::round(scene.tank.width / dx), layers = scene.tank.wall_layers;
   double n = nx * std::round(scene.tank.water_depth / dx) + layers * (nx + 2.0 * layers) +
              2.0 * layers * std::round(scene.tank.height / dx);
-  if (scene.kind == SceneKind::Wedge) {
+  if (scene.wedge.has_value()) {
     // A full body (wedge.layers = 0): its outline's area in particles of dx^2.
-    n += outline_area(wedge_outline(scene.wedge)) / (dx * dx);
+    n += outline_area(wedge_outline(scene.wedge->geometry)) / (dx * dx);
   }
   return n;
 }
@@ -270,7 +265,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
                        ? Simulation(scene, options.prepared->particles, options.prepared->domain)
                        : Simulation(scene);
   result.particles = sim.particles().size();
-  record_derived(file, scene, sim);
+  record_derived(file, sim);
   SeriesRecord series(file, sim);
   const Health health = run_loop(sim, scene, options, file, series, wall);
 
@@ -283,7 +278,7 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
   result.particle_steps_per_second =
       result.wall_seconds > 0 ? static_cast<double>(result.steps) * static_cast<double>(result.particles) / result.wall_seconds
                               : 0.0;
-  result.sound_speed = scene.sound_speed();
+  result.sound_speed = sim.derived().sound_speed;
   result.largest_fluid_speed = series.largest_speed();
   result.largest_density_deviation = series.largest_deviation();
   finish_record(file, result);

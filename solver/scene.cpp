@@ -22,7 +22,7 @@ using toml_reader::Loader;
 using toml_reader::Section;
 using toml_reader::Value;
 
-bool applies(const SceneOption& o, const Scene& s) { return !o.wedge_only || s.kind == SceneKind::Wedge; }
+bool applies(const SceneOption& o, const Scene& s) { return !o.wedge_only || s.wedge.has_value(); }
 
 // Reads one key into the record; a required key that is absent is reported missing.
 template <class Option, class Record>
@@ -66,7 +66,7 @@ Scene read_document(Value doc, const std::string& path, const std::vector<std::s
   L.finish(doc);
   scene_schema::check_tank(s, L);
   scene_schema::check_scheme(s, L);
-  if (s.kind == SceneKind::Wedge) scene_schema::check_wedge(s, L);
+  if (s.wedge.has_value()) scene_schema::check_wedge(s, L);
   L.finish(doc);
   return s;
 }
@@ -80,13 +80,6 @@ std::string with_takes(const std::string& doc, const std::string& takes) {
 std::string to_string(WallPressure w) {
   return w == WallPressure::Continuity ? "continuity" : "extrapolated";
 }
-
-double Scene::smoothing_length() const { return resolve(*this).smoothing_length; }
-double Scene::sound_speed() const { return resolve(*this).sound_speed; }
-double Scene::entry_speed() const { return resolve(*this).entry_speed; }
-double Scene::contact_delay() const { return resolve(*this).contact_delay; }
-double Scene::wedge_keel_x() const { return resolve(*this).keel_x; }
-std::vector<std::string> Scene::advisories() const { return slamsph::advisories(*this, resolve(*this)); }
 
 // Every key of the schema that applies, with the values resolved (c0, h_over_dx, keel_x), in
 // schema order: one [table] after another, then one [[probes]] table per probe.
@@ -111,10 +104,14 @@ std::string Scene::resolved_options() const {
 
 std::vector<CaseKey> case_keys() {
   std::vector<CaseKey> keys;
+  // A default scene is a tank; the wedge's keys take their defaults from a default wedge.
   const Scene defaults;
+  Scene wedge_defaults;
+  wedge_defaults.wedge.emplace();
   for (const SceneOption& o : scene_options()) {
     const bool literal = o.default_rule.empty();
-    keys.push_back({o.dotted(), literal ? o.text(defaults) : o.default_rule, literal, o.required,
+    const Scene& d = o.wedge_only ? wedge_defaults : defaults;
+    keys.push_back({o.dotted(), literal ? o.text(d) : o.default_rule, literal, o.required,
                     o.wedge_only, with_takes(o.doc, o.takes)});
   }
   const Probe probe;

@@ -2,6 +2,7 @@
 // A Scene is the problem statement of one run, as read from a TOML case file: geometry, fluid,
 // scheme options, gravity, probes, run control and output. It names what the run needs; the
 // simulation allocates and computes only that.
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -172,9 +173,15 @@ struct OutputOptions {
   int progress_every = 200;        // progress line on stderr every N steps
 };
 
+// What a wedge scene adds to the tank: the wedge, its motion and the pressure sensors on its face.
+struct WedgeScene {
+  WedgeGeometry geometry;
+  BodyMotion motion;
+  SensorLine sensors;
+};
+
 struct Scene {
   std::string name = "scene";
-  SceneKind kind = SceneKind::Tank;
   std::string source_path;  // the case file
   std::string source_text;  // its full text, copied into the run file
   std::vector<std::string> overrides;  // the --set arguments, in order
@@ -188,22 +195,10 @@ struct Scene {
   HealthLimits health;
   OutputOptions output;
   std::vector<Probe> probes;
-  WedgeGeometry wedge;  // kind == Wedge only
-  BodyMotion motion;    // kind == Wedge only
-  SensorLine sensors;   // kind == Wedge only
+  // A wedge scene's wedge; empty for a tank. Only a scene that has one pays for it.
+  std::optional<WedgeScene> wedge;
 
-  // One-line forwards to resolve() (solver/scene_physics.hpp), kept while other code calls them;
-  // callers should take the numbers from resolve() itself, and these go once none is left.
-  double smoothing_length() const;  // h = h_over_dx * dx
-  double sound_speed() const;       // c0, resolved from the default rule when 0
-  // Seconds from the start of the run to the keel's first contact with the still surface (0 for
-  // a tank); output times are measured from that contact.
-  double contact_delay() const;
-  double wedge_keel_x() const;  // keel position across the tank, the centre by default
-  // The wedge's speed when its keel meets the still surface (0 for a tank): V, or after the drop.
-  double entry_speed() const;
-  // What a run of this scene can do but a careful user would want to hear about before it starts.
-  std::vector<std::string> advisories() const;
+  SceneKind kind() const { return wedge ? SceneKind::Wedge : SceneKind::Tank; }
   // Every option after defaults and overrides, as "key = value" lines in TOML syntax, in a fixed
   // order; this is what the run file records as the resolved options.
   std::string resolved_options() const;

@@ -34,9 +34,9 @@ void check_tank(const Scene& s, Loader& L) {
 
 // The viscous penalty acts between fluid and a solid, whose viscosity it must exceed.
 void check_scheme(const Scene& s, Loader& L) {
-  if (s.scheme.viscous_penalty && s.kind != SceneKind::Wedge)
+  if (s.scheme.viscous_penalty && !s.wedge.has_value())
     L.fail("scheme.viscous_penalty", "expected false in a scene without a solid body (kind = \"" +
-                                         std::string(s.kind == SceneKind::Wedge ? "wedge" : "tank") +
+                                         std::string(s.wedge.has_value() ? "wedge" : "tank") +
                                          "\"): the viscous penalty acts between fluid and solid");
   if (s.scheme.viscous_penalty && s.scheme.solid_viscosity <= s.fluid.viscosity)
     L.fail("scheme.solid_viscosity", "expected a solid viscosity above the fluid's (" +
@@ -45,11 +45,11 @@ void check_scheme(const Scene& s, Loader& L) {
 }
 
 void check_wedge(const Scene& s, Loader& L) {
-  const WedgeGeometry& w = s.wedge;
-  if (s.motion.angular_velocity != 0.0 &&
-      !(s.motion.kind == MotionKind::FreeFall && s.motion.rotation))
+  const WedgeGeometry& w = s.wedge->geometry;
+  if (s.wedge->motion.angular_velocity != 0.0 &&
+      !(s.wedge->motion.kind == MotionKind::FreeFall && s.wedge->motion.rotation))
     L.fail("motion.angular_velocity", "expected 0 unless the body falls freely with rotation = "
-                                      "true, got " + show(s.motion.angular_velocity));
+                                      "true, got " + show(s.wedge->motion.angular_velocity));
   const double half = 0.5 * w.breadth;
   const double keel = resolve(s).keel_x;
   if (keel - half < 0.0 || keel + half > s.tank.width)
@@ -70,17 +70,17 @@ void check_wedge(const Scene& s, Loader& L) {
                " deg the faces reach the height " + show(w.height) + " m at a width of " +
                show(2.0 * top_half) + " m, below 2 dx = " + show(2.0 * s.dx) +
                " m (lower the deadrise or raise wedge.height)");
-  if (s.motion.kind == MotionKind::ConstantVelocity && !(s.motion.velocity > 0.0))
+  if (s.wedge->motion.kind == MotionKind::ConstantVelocity && !(s.wedge->motion.velocity > 0.0))
     L.fail("motion.velocity", "expected a positive entry speed for constant_velocity, got " +
-                                  show(s.motion.velocity));
-  if (s.motion.kind == MotionKind::FreeFall && w.drop_height > 0.0 && s.gravity >= 0.0 &&
-      !(s.motion.velocity > 0.0))
+                                  show(s.wedge->motion.velocity));
+  if (s.wedge->motion.kind == MotionKind::FreeFall && w.drop_height > 0.0 && s.gravity >= 0.0 &&
+      !(s.wedge->motion.velocity > 0.0))
     L.fail("physics.gravity", "expected downward gravity (or a start speed) to bring the falling "
                               "wedge down to the water, got " + show(s.gravity));
-  if (s.motion.kind == MotionKind::ConstantAcceleration && w.drop_height > 0.0 &&
-      !(s.motion.velocity > 0.0 || s.motion.acceleration > 0.0))
+  if (s.wedge->motion.kind == MotionKind::ConstantAcceleration && w.drop_height > 0.0 &&
+      !(s.wedge->motion.velocity > 0.0 || s.wedge->motion.acceleration > 0.0))
     L.fail("motion.acceleration", "expected a downward acceleration or speed that brings the "
-                                  "wedge down to the water, got " + show(s.motion.acceleration));
+                                  "wedge down to the water, got " + show(s.wedge->motion.acceleration));
 }
 
 }  // namespace slamsph::scene_schema

@@ -15,15 +15,33 @@ const Range<const std::string&> kName{
     [](const std::string& s) { return valid_name(s); },
     "a non-empty name without '/', '\\' or control characters (it names the run file)"};
 
+// The kind is whether the scene has a wedge: "wedge" gives it one with the defaults, which the
+// wedge's own tables then fill. Which tables exist depends on it, so an unknown kind is reported
+// at once.
+SceneOption scene_kind() {
+  static const std::vector<std::string> names = {"tank", "wedge"};
+  SceneOption o;
+  o.table = "scene", o.key = "kind";
+  o.doc = "a tank of still water, or the same tank with a wedge entering it";
+  o.takes = "one of " + toml_reader::join(names);
+  o.read = [](toml_reader::Section& t, Scene& s) {
+    std::size_t i = 0;
+    if (!t.choice("kind", i, "scene kind", names, true)) return false;
+    if (names[i] == "wedge")
+      s.wedge.emplace();
+    else
+      s.wedge.reset();
+    return true;
+  };
+  o.text = [](const Scene& s) { return toml_reader::quote(names[s.wedge ? 1 : 0]); };
+  return o;
+}
+
 std::vector<SceneOption> scene_and_geometry() {
   SceneOption name = S::string("scene", "name", [](Scene& s) -> std::string& { return s.name; }, kName,
                                "names the run and its run file <output.directory>/<name>.h5");
   name.required = true;
-  SceneOption kind = S::choice<SceneKind>(
-      "scene", "kind", "scene kind", [](Scene& s) -> SceneKind& { return s.kind; },
-      {{"tank", SceneKind::Tank}, {"wedge", SceneKind::Wedge}},
-      "a tank of still water, or the same tank with a wedge entering it",
-      true);  // which tables exist depends on the kind, so an unknown kind is reported at once
+  SceneOption kind = scene_kind();
   SceneOption dx = S::number("geometry", "dx", [](Scene& s) -> double& { return s.dx; }, kMetres,
                              "initial particle spacing [m]");
   dx.required = true;
@@ -42,60 +60,60 @@ std::vector<SceneOption> scene_and_geometry() {
 
 std::vector<SceneOption> wedge_tables() {
   SceneOption keel_x = S::number(
-      "wedge", "keel_x", [](Scene& s) -> double& { return s.wedge.keel_x; },
+      "wedge", "keel_x", [](Scene& s) -> double& { return s.wedge->geometry.keel_x; },
       {[](double x) { return x >= 0.0; }, "a position in metres >= 0 (default: the tank's centre)"},
       "keel position across the tank [m]");
   keel_x.default_rule = "the tank's centre";
   keel_x.resolved = [](const Scene&, const DerivedQuantities& d) { return toml_text(d.keel_x); };
   std::vector<SceneOption> rows = {
-      S::number("wedge", "deadrise_deg", [](Scene& s) -> double& { return s.wedge.deadrise_deg; },
+      S::number("wedge", "deadrise_deg", [](Scene& s) -> double& { return s.wedge->geometry.deadrise_deg; },
                 {[](double x) { return x > 0.0 && x < 90.0; },
                  "a deadrise angle in degrees, 0 < angle < 90"},
                 "angle between each face and the horizontal [deg]"),
-      S::number("wedge", "breadth", [](Scene& s) -> double& { return s.wedge.breadth; }, kMetres,
+      S::number("wedge", "breadth", [](Scene& s) -> double& { return s.wedge->geometry.breadth; }, kMetres,
                 "top width of the wedge [m]"),
-      S::number("wedge", "height", [](Scene& s) -> double& { return s.wedge.height; }, kMetres,
+      S::number("wedge", "height", [](Scene& s) -> double& { return s.wedge->geometry.height; }, kMetres,
                 "keel to top [m]"),
       keel_x,
-      S::number("wedge", "drop_height", [](Scene& s) -> double& { return s.wedge.drop_height; },
+      S::number("wedge", "drop_height", [](Scene& s) -> double& { return s.wedge->geometry.drop_height; },
                 {[](double x) { return x >= 0.0; },
                  "a height of the keel above the water >= 0 in metres"},
                 "keel above the still surface at the start [m]"),
-      S::integer("wedge", "layers", [](Scene& s) -> int& { return s.wedge.layers; },
+      S::integer("wedge", "layers", [](Scene& s) -> int& { return s.wedge->geometry.layers; },
                  {[](int n) { return n >= 0; }, "an integer >= 0 (0 = a filled body)"},
                  "particle layers inward from the outline"),
       S::choice<MotionKind>("motion", "kind", "motion",
-                            [](Scene& s) -> MotionKind& { return s.motion.kind; },
+                            [](Scene& s) -> MotionKind& { return s.wedge->motion.kind; },
                             {{"constant_velocity", MotionKind::ConstantVelocity},
                              {"constant_acceleration", MotionKind::ConstantAcceleration},
                              {"free_fall", MotionKind::FreeFall}},
                             "prescribed vertical motion, or free fall under gravity and the fluid's force"),
-      S::number("motion", "velocity", [](Scene& s) -> double& { return s.motion.velocity; },
+      S::number("motion", "velocity", [](Scene& s) -> double& { return s.wedge->motion.velocity; },
                 {[](double x) { return x >= 0.0; }, "a downward speed >= 0 in m/s"},
                 "entry speed V (constant velocity) or the downward speed at the start [m/s]"),
-      S::number("motion", "acceleration", [](Scene& s) -> double& { return s.motion.acceleration; },
+      S::number("motion", "acceleration", [](Scene& s) -> double& { return s.wedge->motion.acceleration; },
                 {[](double) { return true; }, "a downward acceleration in m/s^2"},
                 "downward acceleration for constant_acceleration [m/s^2]"),
-      S::number("motion", "body_density", [](Scene& s) -> double& { return s.motion.body_density; },
+      S::number("motion", "body_density", [](Scene& s) -> double& { return s.wedge->motion.body_density; },
                 {[](double x) { return x >= 0.0; }, "a density >= 0 in kg/m^3 (0 = the fluid's rho0)"},
                 "free fall: the body's density [kg/m^3]"),
-      S::number("motion", "body_mass", [](Scene& s) -> double& { return s.motion.body_mass; },
+      S::number("motion", "body_mass", [](Scene& s) -> double& { return s.wedge->motion.body_mass; },
                 {[](double x) { return x >= 0.0; },
                  "a mass per unit depth >= 0 in kg/m (0 = body_density x area)"},
                 "free fall: the body's mass per unit depth [kg/m]"),
-      S::boolean("motion", "rotation", [](Scene& s) -> bool& { return s.motion.rotation; },
+      S::boolean("motion", "rotation", [](Scene& s) -> bool& { return s.wedge->motion.rotation; },
                  "free fall: let the body turn under the fluid's moment"),
       S::number("motion", "angular_velocity",
-                [](Scene& s) -> double& { return s.motion.angular_velocity; },
+                [](Scene& s) -> double& { return s.wedge->motion.angular_velocity; },
                 {[](double) { return true; }, "a rotation rate in rad/s (counter-clockwise)"},
                 "free fall with rotation: the rotation rate at the start [rad/s]"),
-      S::integer("sensors", "count", [](Scene& s) -> int& { return s.sensors.count; }, kAtLeastOne,
+      S::integer("sensors", "count", [](Scene& s) -> int& { return s.wedge->sensors.count; }, kAtLeastOne,
                  "pressure sensors along the right face from keel to knuckle"),
-      S::number("sensors", "offset", [](Scene& s) -> double& { return s.sensors.offset; },
+      S::number("sensors", "offset", [](Scene& s) -> double& { return s.wedge->sensors.offset; },
                 {[](double x) { return x >= 0.0; }, "a distance from the face >= 0 in units of dx"},
                 "distance of the sensors from the face into the water [dx]"),
       S::choice<SensorReading>("sensors", "reading", "sensor reading",
-                               [](Scene& s) -> SensorReading& { return s.sensors.reading; },
+                               [](Scene& s) -> SensorReading& { return s.wedge->sensors.reading; },
                                {{"shepard", SensorReading::Shepard}, {"linear", SensorReading::Linear}},
                                "how a sensor turns the fluid in reach into a pressure"),
   };

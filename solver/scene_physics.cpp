@@ -13,11 +13,11 @@ using toml_reader::show;
 
 // The body's speed at contact: V, or v0 + a tau after falling the drop height.
 double entry_speed(const Scene& s) {
-  if (s.kind != SceneKind::Wedge) return 0.0;
-  const double v0 = s.motion.velocity, a = s.wedge.drop_height;
-  if (s.motion.kind == MotionKind::FreeFall) return std::sqrt(v0 * v0 + 2.0 * std::abs(s.gravity) * a);
-  if (s.motion.kind == MotionKind::ConstantAcceleration)
-    return std::sqrt(std::max(0.0, v0 * v0 + 2.0 * s.motion.acceleration * a));
+  if (!s.wedge.has_value()) return 0.0;
+  const double v0 = s.wedge->motion.velocity, a = s.wedge->geometry.drop_height;
+  if (s.wedge->motion.kind == MotionKind::FreeFall) return std::sqrt(v0 * v0 + 2.0 * std::abs(s.gravity) * a);
+  if (s.wedge->motion.kind == MotionKind::ConstantAcceleration)
+    return std::sqrt(std::max(0.0, v0 * v0 + 2.0 * s.wedge->motion.acceleration * a));
   return v0;
 }
 
@@ -34,11 +34,11 @@ double sound_speed(const Scene& s, double entry) {
 
 // Time from the start to the keel's contact: drop_height = v0 tau + a tau^2 / 2.
 double contact_delay(const Scene& s) {
-  if (s.kind != SceneKind::Wedge || s.wedge.drop_height <= 0.0) return 0.0;
-  const double a = s.wedge.drop_height, v0 = s.motion.velocity;
-  if (s.motion.kind == MotionKind::ConstantVelocity) return a / v0;
+  if (!s.wedge.has_value() || s.wedge->geometry.drop_height <= 0.0) return 0.0;
+  const double a = s.wedge->geometry.drop_height, v0 = s.wedge->motion.velocity;
+  if (s.wedge->motion.kind == MotionKind::ConstantVelocity) return a / v0;
   // Free fall in air: the fluid does not reach the body before contact.
-  const double acc = s.motion.kind == MotionKind::FreeFall ? std::abs(s.gravity) : s.motion.acceleration;
+  const double acc = s.wedge->motion.kind == MotionKind::FreeFall ? std::abs(s.gravity) : s.wedge->motion.acceleration;
   if (std::abs(acc) < 1e-300) return a / v0;
   const double disc = v0 * v0 + 2.0 * acc * a;
   return (-v0 + std::sqrt(std::max(0.0, disc))) / acc;
@@ -54,7 +54,7 @@ DerivedQuantities resolve(const Scene& s) {
   d.smoothing_length = d.h_over_dx * s.dx;
   d.tait_stiffness = s.fluid.rho0 * d.sound_speed * d.sound_speed / s.fluid.gamma;
   d.contact_delay = contact_delay(s);
-  d.keel_x = s.wedge.keel_x >= 0.0 ? s.wedge.keel_x : 0.5 * s.tank.width;
+  d.keel_x = s.wedge && s.wedge->geometry.keel_x >= 0.0 ? s.wedge->geometry.keel_x : 0.5 * s.tank.width;
   return d;
 }
 

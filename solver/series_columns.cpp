@@ -18,20 +18,22 @@ std::vector<std::string> with_body(const Simulation& sim) {
 
 std::vector<std::string> sensor_numbers(const Simulation& sim) {
   std::vector<std::string> numbers;
-  if (const Body* b = sim.body()) {
+  if (const RigidBody* b = sim.body()) {
     for (std::size_t k = 0; k < b->sensors.size(); ++k) numbers.push_back(std::to_string(k));
   }
   return numbers;
 }
 
 // The other reading of each sensor is recorded beside the one the case asks for.
-bool reads_shepard(const Simulation& sim) {
-  return sim.scene().sensors.reading == SensorReading::Shepard;
+bool reads(const Simulation& sim, SensorReading reading) {
+  const auto& wedge = sim.scene().wedge;
+  return wedge && wedge->sensors.reading == reading;
 }
-bool reads_linear(const Simulation& sim) { return !reads_shepard(sim); }
+bool reads_shepard(const Simulation& sim) { return reads(sim, SensorReading::Shepard); }
+bool reads_linear(const Simulation& sim) { return reads(sim, SensorReading::Linear); }
 
 const Diagnostics& d(const RowState& r) { return r.diagnostics; }
-const Body& body(const RowState& r) { return *r.sim.body(); }
+const RigidBody& body(const RowState& r) { return *r.sim.body(); }
 
 std::vector<ColumnFamily> declare() {
   using R = const RowState&;

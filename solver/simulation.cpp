@@ -12,10 +12,10 @@ namespace slamsph {
 namespace {
 constexpr auto kFluid = static_cast<std::uint8_t>(Phase::Fluid);
 
-SchemeConfig scheme_config(const Scene& s) {
+SchemeConfig scheme_config(const Scene& s, const DerivedQuantities& d) {
   SchemeConfig c;
   c.kernel = s.scheme.kernel;
-  c.h = s.smoothing_length();
+  c.h = d.smoothing_length;
   c.gradient_correction = s.scheme.gradient_correction;
   c.correct_pressure_gradient = s.scheme.correct_pressure_gradient;
   c.density_filter = s.scheme.density_filter_interval > 0;
@@ -31,7 +31,7 @@ SchemeConfig scheme_config(const Scene& s) {
   c.params.viscous_factor = 8.0 * s.fluid.viscosity;  // K = 2 (n + 2), n = 2
   c.params.gravity = s.gravity;
   c.params.shifting_coefficient = s.scheme.shifting_coefficient;
-  c.params.density_diffusion = s.scheme.density_diffusion * c.h * s.sound_speed();
+  c.params.density_diffusion = s.scheme.density_diffusion * c.h * d.sound_speed;
   return c;
 }
 
@@ -56,32 +56,42 @@ std::string to_string(Failure f) {
 
 namespace {
 // The tank, and for a wedge scene the wedge above (or at) the surface where it starts.
-Particles scene_particles(const Scene& scene) {
+Particles scene_particles(const Scene& scene, const DerivedQuantities& d,
+                          const TaitEquationOfState& eos) {
   Particles P;
-  build_tank(scene, TaitEquationOfState(scene.fluid.rho0, scene.sound_speed(), scene.fluid.gamma), P);
-  if (scene.kind == SceneKind::Wedge) {
-    const WedgeOutline outline = wedge_outline(scene.wedge);
-    const BodyState start = PrescribedMotion(scene, lattice_surface(scene)).at(-scene.contact_delay());
-    for (const Point2& b : wedge_particles(outline, scene.dx, scene.wedge.layers))
+  build_tank(scene, eos, P);
+  if (scene.wedge) {
+    const WedgeOutline outline = wedge_outline(scene.wedge->geometry);
+    const BodyState start = PrescribedMotion(scene, lattice_surface(scene)).at(-d.contact_delay);
+    for (const Point2& b : wedge_particles(outline, scene.dx, scene.wedge->geometry.layers))
       P.add_body(start.x + b.x, start.y + b.y, b.x, b.y, scene.fluid.rho0);
   }
   return P;
 }
+
+TaitEquationOfState equation_of_state(const Scene& s, const DerivedQuantities& d) {
+  return TaitEquationOfState(s.fluid.rho0, d.sound_speed, s.fluid.gamma);
+}
 }  // namespace
 
-Simulation::Simulation(const Scene& scene)
-    : Simulation(scene, scene_particles(scene), tank_domain(scene)) {}
+Simulation::Simulation(const Scene& scene) : Simulation(scene, std::nullopt, tank_domain(scene)) {}
 
 Simulation::Simulation(const Scene& scene, Particles initial, const Box& domain)
+    : Simulation(scene, std::optional<Particles>(std::move(initial)), domain) {}
+
+// The derived numbers and the equation of state once, and the scene's own particles built with
+// that equation of state unless a prepared set is given.
+Simulation::Simulation(const Scene& scene, std::optional<Particles> initial, const Box& domain)
     : scene_(scene),
-      h_(scene.smoothing_length()),
-      eos_(scene.fluid.rho0, scene.sound_speed(), scene.fluid.gamma),
-      scheme_(scheme_config(scene), eos_),
-      P_(std::move(initial)),
+      derived_(resolve(scene)),
+      h_(derived_.smoothing_length),
+      eos_(equation_of_state(scene, derived_)),
+      scheme_(scheme_config(scene, derived_), eos_),
+      P_(initial ? std::move(*initial) : scene_particles(scene_, derived_, eos_)),
       domain_(domain),
-      time_(-scene.contact_delay()),
+      time_(-derived_.contact_delay),
       surface_(lattice_surface(scene)) {
-  if (scene_.kind == SceneKind::Wedge) {
+  if (scene_.wedge) {
     body_.emplace(scene_, P_, surface_, time_);
     body_->place(P_);
   }
@@ -155,7 +165,7 @@ std::vector<ProbeReading> Simulation::sensor_readings() const {
   const double cs = std::cos(body_->state.theta), sn = std::sin(body_->state.theta);
   for (const FaceSensor& s : body_->sensors)
     out.push_back(probe(keel.x + cs * s.position.x - sn * s.position.y,
-                        keel.y + sn * s.position.x + cs * s.position.y, scene_.sensors.reading));
+                        keel.y + sn * s.position.x + cs * s.position.y, scene_.wedge->sensors.reading));
   return out;
 }
 

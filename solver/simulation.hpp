@@ -12,6 +12,7 @@
 #include "solver/rigid_body.hpp"
 #include "solver/wedge_geometry.hpp"
 #include "solver/scene.hpp"
+#include "solver/scene_physics.hpp"
 #include "solver/scheme.hpp"
 #include "solver/time_integration.hpp"
 
@@ -62,6 +63,7 @@ class Simulation {
   Simulation(const Scene& scene, Particles initial, const Box& domain);
 
   const Scene& scene() const { return scene_; }
+  const DerivedQuantities& derived() const { return derived_; }
   // The particles, with the pressure consistent with the density (3.33) of the current state.
   const Particles& particles() const {
     fresh_pressure();
@@ -85,9 +87,8 @@ class Simulation {
   // One predictor-corrector step (section 3.7); returns the health after it.
   Health step();
   Diagnostics diagnostics() const;
-  // The pressure from the current density (3.33). Every reader of p here (particles(), probe(),
-  // sensor_readings()) makes it so itself; calling it is harmless, a no-op when p is fresh.
-  void refresh_pressure() { fresh_pressure(); }
+  // The pressure is that of the current density (3.33) for every reader of p here (particles(),
+  // probe(), sensor_readings()): each brings it up to date itself, so no caller has to.
   // The fluid pressure at a point, read as asked (Shepard unless stated).
   ProbeReading probe(double x, double y, SensorReading reading = SensorReading::Shepard) const;
   double probe_pressure(double x, double y) const { return probe(x, y).pressure; }
@@ -112,6 +113,7 @@ class Simulation {
   std::uint64_t count_pairs() const;
 
  private:
+  Simulation(const Scene& scene, std::optional<Particles> initial, const Box& domain);
   // The evaluations of a step: at its start (t^n) and at its half step; Build is the constructor's.
   enum class Stage { Build, StepStart, HalfStep };
   // The rates of (3.34)-(3.35) at the current state, with what they need kept up first: the
@@ -125,7 +127,9 @@ class Simulation {
   // the extrapolated pressure, and after a step p is that of the half step.
   void fresh_pressure() const;
   Health check_health(double dt) const;
+  // The scene's derived numbers, resolved once: c0, h and the contact delay come from here only.
   Scene scene_;
+  DerivedQuantities derived_;
   double h_;
   TaitEquationOfState eos_;
   Scheme scheme_;

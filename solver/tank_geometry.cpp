@@ -48,8 +48,8 @@ Box tank_domain(const Scene& scene) {
   const double wall = scene.tank.wall_layers * scene.dx;
   const double m = scene.health.domain_margin;
   double top = scene.tank.height;
-  if (scene.kind == SceneKind::Wedge)
-    top = std::max(top, lattice_surface(scene) + scene.wedge.drop_height + scene.wedge.height);
+  if (scene.wedge.has_value())
+    top = std::max(top, lattice_surface(scene) + scene.wedge->geometry.drop_height + scene.wedge->geometry.height);
   return Box{-wall - m, -wall - m, scene.tank.width + wall + m, top + m};
 }
 

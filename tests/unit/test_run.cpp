@@ -1,5 +1,6 @@
 // run_scene on a small still tank and a short wedge entry: what the run file says about the run,
 // its declared attributes and columns against README.md, and when a run file is reused.
+#include "solver/scene_physics.hpp"
 #include "solver/run.hpp"
 
 #include <gtest/gtest.h>
@@ -51,7 +52,7 @@ TEST(RunScene, RecordsTheFastestParticleAndTheLargestDensityDeviation) {
   EXPECT_EQ(RunFileReader::double_attribute(r.run_file, "largest_fluid_speed"), r.largest_fluid_speed);
   EXPECT_EQ(RunFileReader::double_attribute(r.run_file, "largest_density_deviation"),
             r.largest_density_deviation);
-  EXPECT_EQ(r.sound_speed, scene.sound_speed());
+  EXPECT_EQ(r.sound_speed, resolve(scene).sound_speed);
   EXPECT_EQ(RunFileReader::double_attribute(r.run_file, "sound_speed_over_largest_speed"),
             r.sound_speed / r.largest_fluid_speed);
 
@@ -59,7 +60,7 @@ TEST(RunScene, RecordsTheFastestParticleAndTheLargestDensityDeviation) {
   // deepest fluid particle, dx/2 above the floor, deviates by g (H - dx/2) / c0^2, and the deepest
   // of the four wall layers, whose pressure is extrapolated with the hydrostatic head, by at most
   // g (H + 4 dx) / c0^2. 5 % either way for the second-order Tait term and the start-up motion.
-  const double c2 = scene.sound_speed() * scene.sound_speed();
+  const double c2 = resolve(scene).sound_speed * resolve(scene).sound_speed;
   EXPECT_GE(r.largest_density_deviation, 0.95 * g * (H - 0.5 * dx) / c2);
   EXPECT_LE(r.largest_density_deviation, 1.05 * g * (H + 4.0 * dx) / c2);
   // The water hardly moves: the thesis's c0 rule holds many times over.
@@ -177,7 +178,7 @@ TEST(RunRecordLayout, TankRunWritesTheDeclaredAttributesAndDerivedNumbers) {
   const std::vector<std::string> names = run.attribute_names();
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), declared_attributes(false));
 
-  const double c0 = scene.sound_speed();
+  const double c0 = resolve(scene).sound_speed;
   EXPECT_EQ(run.number("sound_speed"), c0);
   EXPECT_EQ(run.number("tait_b"), scene.fluid.rho0 * c0 * c0 / scene.fluid.gamma);
   EXPECT_EQ(run.number("first_dt"), Simulation(scene).initial_dt());
@@ -224,8 +225,8 @@ TEST(RunRecordLayout, WedgeRunWritesBodyAttributesAndSensorColumns) {
   ASSERT_EQ(arcs.size(), 4u);
   EXPECT_EQ(run.numbers("sensor_arc_lengths"), arcs);
   EXPECT_EQ(RunFileReader::doubles_attribute(r.run_file, "sensor_arc_lengths"), arcs);
-  EXPECT_EQ(run.number("entry_speed"), scene.entry_speed());
-  EXPECT_EQ(run.number("contact_delay_s"), scene.contact_delay());
+  EXPECT_EQ(run.number("entry_speed"), resolve(scene).entry_speed);
+  EXPECT_EQ(run.number("contact_delay_s"), resolve(scene).contact_delay);
 
   std::vector<std::string> columns{"time", "dt", "kinetic_energy", "fluid_mass",
                                    "max_density_deviation", "max_speed", "free_surface_particles",
@@ -240,7 +241,7 @@ TEST(RunRecordLayout, WedgeRunWritesBodyAttributesAndSensorColumns) {
   const std::vector<double> t = run.series("time"), z = run.series("body_z");
   ASSERT_EQ(t.size(), z.size());
   for (std::size_t i = 0; i < t.size(); ++i)
-    EXPECT_NEAR(z[i], -scene.motion.velocity * t[i], 1e-12) << "row " << i;
+    EXPECT_NEAR(z[i], -scene.wedge->motion.velocity * t[i], 1e-12) << "row " << i;
   fs::remove_all(options.out_dir);
 }
 

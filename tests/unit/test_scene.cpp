@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/scene_physics.hpp"
 #include "solver/scene.hpp"
 
 #ifndef SLAMSPH_SOURCE_DIR
@@ -59,7 +60,7 @@ SceneError expect_error(const std::string& text, const Expected& e) { return exp
 
 void expect_same(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.kind, b.kind);
+  EXPECT_EQ(a.kind(), b.kind());
   EXPECT_EQ(a.dx, b.dx);
   EXPECT_EQ(a.gravity, b.gravity);
   EXPECT_EQ(a.tank.width, b.tank.width);
@@ -67,11 +68,11 @@ void expect_same(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.tank.water_depth, b.tank.water_depth);
   EXPECT_EQ(a.tank.wall_layers, b.tank.wall_layers);
   EXPECT_EQ(a.fluid.rho0, b.fluid.rho0);
-  EXPECT_EQ(a.sound_speed(), b.sound_speed());
+  EXPECT_EQ(resolve(a).sound_speed, resolve(b).sound_speed);
   EXPECT_EQ(a.fluid.gamma, b.fluid.gamma);
   EXPECT_EQ(a.fluid.viscosity, b.fluid.viscosity);
   EXPECT_EQ(a.scheme.kernel, b.scheme.kernel);
-  EXPECT_EQ(a.smoothing_length(), b.smoothing_length());
+  EXPECT_EQ(resolve(a).smoothing_length, resolve(b).smoothing_length);
   EXPECT_EQ(a.scheme.gradient_correction, b.scheme.gradient_correction);
   EXPECT_EQ(a.scheme.density_filter_interval, b.scheme.density_filter_interval);
   EXPECT_EQ(a.scheme.free_surface_correction, b.scheme.free_surface_correction);
@@ -104,7 +105,8 @@ void expect_same(const Scene& a, const Scene& b) {
 TEST(Scene, LoadsShippedCase) {
   const Scene s = load_scene(kCase);
   EXPECT_EQ(s.name, "still_water_tank");
-  EXPECT_EQ(s.kind, SceneKind::Tank);
+  EXPECT_EQ(s.kind(), SceneKind::Tank);
+  EXPECT_FALSE(s.wedge.has_value());  // a tank carries no wedge
   EXPECT_EQ(s.source_path, kCase);
   EXPECT_NE(s.source_text.find("[[probes]]"), std::string::npos);
   EXPECT_TRUE(s.overrides.empty());
@@ -123,8 +125,8 @@ TEST(Scene, LoadsShippedCase) {
   EXPECT_DOUBLE_EQ(s.run.end_time, 1.0);
   EXPECT_DOUBLE_EQ(s.output.snapshot_interval, 0.1);
   EXPECT_EQ(s.output.directory, "runs");
-  EXPECT_DOUBLE_EQ(s.smoothing_length(), 1.33 * 0.02);
-  EXPECT_NEAR(s.sound_speed(), 10.0 * std::sqrt(2.0 * 9.81 * 1.0), 1e-12);
+  EXPECT_DOUBLE_EQ(resolve(s).smoothing_length, 1.33 * 0.02);
+  EXPECT_NEAR(resolve(s).sound_speed, 10.0 * std::sqrt(2.0 * 9.81 * 1.0), 1e-12);
 
   ASSERT_EQ(s.probes.size(), 3u);
   const double depths[] = {0.1, 0.5, 0.9};
@@ -167,25 +169,25 @@ TEST(Scene, IntegersAcceptedForFloats) {
   EXPECT_EQ(s.dx, 1.0);
   EXPECT_EQ(s.tank.width, 8.0);
   EXPECT_EQ(s.gravity, -10.0);
-  EXPECT_EQ(s.sound_speed(), 50.0);
+  EXPECT_EQ(resolve(s).sound_speed, 50.0);
   EXPECT_EQ(s.run.end_time, 2.0);
 }
 
 TEST(Scene, SmoothingLengthAndSoundSpeed) {
   Scene s = parse(kMinimal);
   s.scheme.h_over_dx = 2.0;
-  EXPECT_DOUBLE_EQ(s.smoothing_length(), 0.04);
+  EXPECT_DOUBLE_EQ(resolve(s).smoothing_length, 0.04);
   s.scheme.h_over_dx = 0.0;
   s.scheme.kernel = KernelType::WendlandC2;
-  EXPECT_DOUBLE_EQ(s.smoothing_length(), default_h_over_dx(KernelType::WendlandC2) * 0.02);
+  EXPECT_DOUBLE_EQ(resolve(s).smoothing_length, default_h_over_dx(KernelType::WendlandC2) * 0.02);
 
   s.tank.water_depth = 0.5;
   s.gravity = 9.81;  // the sign does not matter
-  EXPECT_DOUBLE_EQ(s.sound_speed(), 10.0 * std::sqrt(2.0 * 9.81 * 0.5));
+  EXPECT_DOUBLE_EQ(resolve(s).sound_speed, 10.0 * std::sqrt(2.0 * 9.81 * 0.5));
   s.gravity = 0.0;  // no free-fall speed: the fallback
-  EXPECT_DOUBLE_EQ(s.sound_speed(), 10.0);
+  EXPECT_DOUBLE_EQ(resolve(s).sound_speed, 10.0);
   s.fluid.c0 = 30.0;
-  EXPECT_DOUBLE_EQ(s.sound_speed(), 30.0);
+  EXPECT_DOUBLE_EQ(resolve(s).sound_speed, 30.0);
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -433,46 +435,46 @@ TEST(Scene, AdvisoriesForSpeedOfSoundAndWallLayers) {
   const std::string wedge = "[scene]\nname = \"w\"\nkind = \"wedge\"\n[geometry]\ndx = 0.01\n";
   // The default c0 is ten times the entry speed: nothing to say; nor for 4 layers at h = 1.33 dx
   // (support 3.99 dx).
-  EXPECT_TRUE(parse(wedge + "[motion]\nvelocity = 2.0\n").advisories().empty());
+  const Scene fast = parse(wedge + "[motion]\nvelocity = 2.0\n");
+  EXPECT_TRUE(advisories(fast, resolve(fast)).empty());
   // Free fall from a = 0.45 m under g = -9.81: entry speed sqrt(2 g a) = 2.971 m/s, so c0 = 20 is
   // 6.7 times it.
   const Scene fall = parse(wedge + "[wedge]\ndrop_height = 0.45\n[motion]\nkind = \"free_fall\"\n"
                                    "velocity = 0.0\n[physics]\ngravity = -9.81\nc0 = 20.0\n");
-  EXPECT_NEAR(fall.entry_speed(), std::sqrt(2.0 * 9.81 * 0.45), 1e-12);
-  ASSERT_EQ(fall.advisories().size(), 1u);
-  EXPECT_NE(fall.advisories()[0].find("physics.c0 = 20 m/s is 6.7 times"), std::string::npos)
-      << fall.advisories()[0];
+  EXPECT_NEAR(resolve(fall).entry_speed, std::sqrt(2.0 * 9.81 * 0.45), 1e-12);
+  ASSERT_EQ(advisories(fall, resolve(fall)).size(), 1u);
+  EXPECT_NE(advisories(fall, resolve(fall))[0].find("physics.c0 = 20 m/s is 6.7 times"), std::string::npos)
+      << advisories(fall, resolve(fall))[0];
   const Scene thin = parse(wedge + "wall_layers = 3\n");
-  ASSERT_EQ(thin.advisories().size(), 1u);
-  EXPECT_NE(thin.advisories()[0].find("geometry.wall_layers = 3"), std::string::npos);
+  ASSERT_EQ(advisories(thin, resolve(thin)).size(), 1u);
+  EXPECT_NE(advisories(thin, resolve(thin))[0].find("geometry.wall_layers = 3"), std::string::npos);
   // The cubic spline reaches 2h = 2.6 dx: 3 layers cover it.
-  EXPECT_TRUE(parse(wedge + "wall_layers = 3\n[scheme]\nkernel = \"cubic\"\n")
-                  .advisories()
-                  .empty());
-  EXPECT_EQ(parse(kMinimal).entry_speed(), 0.0);
+  const Scene cubic = parse(wedge + "wall_layers = 3\n[scheme]\nkernel = \"cubic\"\n");
+  EXPECT_TRUE(advisories(cubic, resolve(cubic)).empty());
+  EXPECT_EQ(resolve(parse(kMinimal)).entry_speed, 0.0);
 }
 
 TEST(Scene, WedgeTablesAndTheirChecks) {
   const std::string wedge = "[scene]\nname = \"w\"\nkind = \"wedge\"\n[geometry]\ndx = 0.01\n";
   const Scene s = parse(wedge + "[wedge]\ndeadrise_deg = 20.0\ndrop_height = 0.35\n[motion]\nvelocity = 2.0\n");
-  EXPECT_EQ(s.kind, SceneKind::Wedge);
-  EXPECT_EQ(s.wedge.deadrise_deg, 20.0);
-  EXPECT_DOUBLE_EQ(s.contact_delay(), 0.175);
-  EXPECT_DOUBLE_EQ(s.wedge_keel_x(), 1.4);  // the tank's centre by default
+  EXPECT_EQ(s.kind(), SceneKind::Wedge);
+  EXPECT_EQ(s.wedge->geometry.deadrise_deg, 20.0);
+  EXPECT_DOUBLE_EQ(resolve(s).contact_delay, 0.175);
+  EXPECT_DOUBLE_EQ(resolve(s).keel_x, 1.4);  // the tank's centre by default
   // c0 defaults to ten times the largest expected speed: the entry speed here beats sqrt(2 g H).
-  EXPECT_DOUBLE_EQ(parse(wedge + "[motion]\nvelocity = 10.0\n").sound_speed(), 100.0);
+  EXPECT_DOUBLE_EQ(resolve(parse(wedge + "[motion]\nvelocity = 10.0\n")).sound_speed, 100.0);
   expect_error(wedge + "[wedge]\ndeadrise_deg = 90.0\n", {"t.toml", "wedge.deadrise_deg", "0 < angle < 90"});
   expect_error(wedge + "[wedge]\nbreadth = 3.0\n", {"t.toml", "wedge.breadth", "fit inside the tank"});
   // 89.9 deg with the thesis height 0.267 m: the faces meet the top 0.93 mm apart, below 2 dx.
   expect_error(wedge + "[wedge]\ndeadrise_deg = 89.9\n", {"t.toml", "wedge.deadrise_deg", "at least 2 dx wide"});
   expect_error(wedge + "[wedge]\nbreadth = 0.015\n", {"t.toml", "wedge.breadth", "at least 2 dx wide"});
   // 85 deg is 46.7 mm wide at the top: it builds.
-  EXPECT_EQ(parse(wedge + "[wedge]\ndeadrise_deg = 85.0\n").wedge.deadrise_deg, 85.0);
+  EXPECT_EQ(parse(wedge + "[wedge]\ndeadrise_deg = 85.0\n").wedge->geometry.deadrise_deg, 85.0);
   expect_error(wedge + "[motion]\nkind = \"spinning\"\n", {"t.toml", "motion.kind", "unknown motion"});
   expect_error(wedge + "[motion]\nvelocity = 0.0\n", {"t.toml", "motion.velocity", "positive entry speed"});
   expect_error(wedge + "[sensors]\ncount = 0\n", {"t.toml", "sensors.count", "integer >= 1"});
-  EXPECT_EQ(s.sensors.reading, SensorReading::Shepard);
-  EXPECT_EQ(parse(wedge + "[sensors]\nreading = \"linear\"\n").sensors.reading, SensorReading::Linear);
+  EXPECT_EQ(s.wedge->sensors.reading, SensorReading::Shepard);
+  EXPECT_EQ(parse(wedge + "[sensors]\nreading = \"linear\"\n").wedge->sensors.reading, SensorReading::Linear);
   const SceneError e = expect_error(wedge + "[sensors]\nreading = \"nearest\"\n",
                                     {"t.toml", "sensors.reading", "unknown sensor reading \"nearest\""});
   EXPECT_NE(std::string(e.what()).find("expected one of shepard, linear"), std::string::npos);

@@ -116,12 +116,13 @@ TEST(SceneOptions, DefaultsFileReadsBackToADefaultScene) {
     const std::string text = defaults_file(kind);
     const Scene read = parse_scene(text, "defaults.toml");
     Scene expected;
-    expected.kind = kind == "wedge" ? SceneKind::Wedge : SceneKind::Tank;
+    if (kind == "wedge") expected.wedge.emplace();
     EXPECT_EQ(read.resolved_options(), expected.resolved_options()) << text;
     // The keys whose default is a rule keep the raw value that asks for it.
     EXPECT_EQ(read.fluid.c0, expected.fluid.c0);
     EXPECT_EQ(read.scheme.h_over_dx, expected.scheme.h_over_dx);
-    EXPECT_EQ(read.wedge.keel_x, expected.wedge.keel_x);
+    ASSERT_EQ(read.wedge.has_value(), expected.wedge.has_value());
+    if (read.wedge) EXPECT_EQ(read.wedge->geometry.keel_x, expected.wedge->geometry.keel_x);
     expect_same_numbers(resolve(read), resolve(expected));
   }
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "solver/scene_physics.hpp"
 #include "solver/scene.hpp"
 #include "solver/simulation.hpp"
 #include "lattice.hpp"
@@ -47,7 +48,7 @@ TEST(TimeIntegration, LoneParticleFallsExactly) {
   EXPECT_NEAR(Q.rho[0], 1000.0, 1e-12);
   // The step for a lone particle is the acoustic CFL (3.45) with the speed at the start of the
   // step, or the body-force limit 0.25 sqrt(h / g).
-  const double h = s.smoothing_length(), dt = sim.last_dt(), t0 = t - dt;
+  const double h = resolve(s).smoothing_length, dt = sim.last_dt(), t0 = t - dt;
   EXPECT_NEAR(dt, std::min(0.1 * h / (20.0 + std::hypot(0.3, 1.5 - 9.81 * t0)),
                            0.25 * std::sqrt(h / 9.81)),
               1e-15);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "solver/scene_physics.hpp"
 #include "solver/rigid_body.hpp"
 #include "solver/scene.hpp"
 #include "solver/simulation.hpp"
@@ -17,17 +18,17 @@ constexpr double kPi = 3.14159265358979323846;
 Scene wedge_scene() {
   Scene s;
   s.name = "wedge";
-  s.kind = SceneKind::Wedge;
+  s.wedge.emplace();
   s.dx = 0.02;
   s.gravity = 0.0;
   s.fluid.c0 = 20.0;
   s.tank.width = 1.2;
   s.tank.height = 0.8;
   s.tank.water_depth = 0.4;
-  s.wedge.breadth = 0.5;
-  s.wedge.height = 0.2;
-  s.wedge.deadrise_deg = 30.0;
-  s.motion.velocity = 1.0;
+  s.wedge->geometry.breadth = 0.5;
+  s.wedge->geometry.height = 0.2;
+  s.wedge->geometry.deadrise_deg = 30.0;
+  s.wedge->motion.velocity = 1.0;
   return s;
 }
 }  // namespace
@@ -95,29 +96,29 @@ TEST(Wedge, SensorsOnTheFace) {
 
 TEST(Wedge, PrescribedMotionMeetsTheSurfaceAtTimeZero) {
   Scene s = wedge_scene();
-  s.wedge.drop_height = 0.3;
-  s.motion.velocity = 2.0;
-  EXPECT_NEAR(s.contact_delay(), 0.15, 1e-15);
+  s.wedge->geometry.drop_height = 0.3;
+  s.wedge->motion.velocity = 2.0;
+  EXPECT_NEAR(resolve(s).contact_delay, 0.15, 1e-15);
   const PrescribedMotion m(s, 0.4);
   EXPECT_NEAR(m.at(-0.15).y, 0.7, 1e-15);
   EXPECT_NEAR(m.at(0.0).y, 0.4, 1e-15);
   EXPECT_EQ(m.at(0.1).vy, -2.0);
   // Constant acceleration from rest: the drop a is covered in sqrt(2 a / g), arriving at sqrt(2 g a).
-  s.motion.kind = MotionKind::ConstantAcceleration;
-  s.motion.velocity = 0.0;
-  s.motion.acceleration = 9.81;
-  EXPECT_NEAR(s.contact_delay(), std::sqrt(2 * 0.3 / 9.81), 1e-15);
+  s.wedge->motion.kind = MotionKind::ConstantAcceleration;
+  s.wedge->motion.velocity = 0.0;
+  s.wedge->motion.acceleration = 9.81;
+  EXPECT_NEAR(resolve(s).contact_delay, std::sqrt(2 * 0.3 / 9.81), 1e-15);
   const PrescribedMotion a(s, 0.4);
   EXPECT_NEAR(a.contact_speed(), std::sqrt(2 * 9.81 * 0.3), 1e-14);
-  EXPECT_NEAR(a.at(-s.contact_delay()).y, 0.7, 1e-14);
-  EXPECT_NEAR(a.at(-s.contact_delay()).vy, 0.0, 1e-14);
+  EXPECT_NEAR(a.at(-resolve(s).contact_delay).y, 0.7, 1e-14);
+  EXPECT_NEAR(a.at(-resolve(s).contact_delay).vy, 0.0, 1e-14);
 }
 
 TEST(Wedge, BodyParticlesMoveRigidlyWithThePrescribedVelocity) {
   Scene s = wedge_scene();
-  s.wedge.drop_height = 0.2;  // beyond the kernel support (3 h = 0.08 m) of the water
+  s.wedge->geometry.drop_height = 0.2;  // beyond the kernel support (3 h = 0.08 m) of the water
   Simulation sim(s);
-  const Body* b = sim.body();
+  const RigidBody* b = sim.body();
   ASSERT_NE(b, nullptr);
   EXPECT_NEAR(sim.time(), -0.2, 1e-15);
   for (int k = 0; k < 20; ++k) ASSERT_TRUE(sim.step().ok());
@@ -128,7 +129,7 @@ TEST(Wedge, BodyParticlesMoveRigidlyWithThePrescribedVelocity) {
     if (P.phase[i] != static_cast<std::uint8_t>(Phase::Solid)) continue;
     ++solids;
     EXPECT_NEAR(P.y[i], keel_y + P.body_y[i], 1e-12);
-    EXPECT_NEAR(P.x[i], s.wedge_keel_x() + P.body_x[i], 1e-12);
+    EXPECT_NEAR(P.x[i], resolve(s).keel_x + P.body_x[i], 1e-12);
     EXPECT_EQ(P.vy[i], -1.0);
   }
   EXPECT_GT(solids, 100u);
@@ -201,15 +202,15 @@ TEST_P(WedgeFromCaseFile, RunsAndFollowsItsPrescribedPath) {
   const Scene s = load_scene(std::string(SLAMSPH_SOURCE_DIR) + "/cases/wedge_30deg_constant_velocity.toml", ov);
   Simulation sim(s);
   ASSERT_NE(sim.body(), nullptr);
-  EXPECT_NEAR(sim.body()->outline.deadrise, s.wedge.deadrise_deg * kPi / 180.0, 1e-15);
+  EXPECT_NEAR(sim.body()->outline.deadrise, s.wedge->geometry.deadrise_deg * kPi / 180.0, 1e-15);
   // The knuckle where the face meets the side, or where the top cuts a steep face.
-  const double b = s.wedge.deadrise_deg * kPi / 180.0;
+  const double b = s.wedge->geometry.deadrise_deg * kPi / 180.0;
   EXPECT_NEAR(sim.body()->outline.right_knuckle.x,
-              std::min(0.5 * s.wedge.breadth, s.wedge.height / std::tan(b)), 1e-12);
-  EXPECT_NEAR(sim.time(), -s.contact_delay(), 1e-15);
+              std::min(0.5 * s.wedge->geometry.breadth, s.wedge->geometry.height / std::tan(b)), 1e-12);
+  EXPECT_NEAR(sim.time(), -resolve(s).contact_delay, 1e-15);
   for (int k = 0; k < 40; ++k) ASSERT_TRUE(sim.step().ok()) << "step " << k;
   // z = -V t with t from contact (positive before it, for a wedge dropped from above).
-  EXPECT_NEAR(sim.body()->keel().y - sim.surface(), -s.motion.velocity * sim.time(), 1e-12);
+  EXPECT_NEAR(sim.body()->keel().y - sim.surface(), -s.wedge->motion.velocity * sim.time(), 1e-12);
   EXPECT_TRUE(sim.diagnostics().finite);
   EXPECT_LT(sim.diagnostics().max_density_deviation, 0.05);
 }

@@ -58,7 +58,7 @@ Figure sensors_figure(const FallRun& truth) {
 
 std::vector<Figure> figures(const Scene& base, const std::vector<TheoryComparison>& compared,
                             const FallRun& true_mass) {
-  const double g = std::abs(base.gravity), V = base.motion.velocity;
+  const double g = std::abs(base.gravity), V = base.wedge->motion.velocity;
   Figure vel = figure("velocity", "Downward speed of the falling wedge", "t since contact [s]",
                       "V [m/s]",
                       "SPH against momentum theory for both masses; the exact similarity "
@@ -110,11 +110,11 @@ std::vector<std::string> notes(const FreeFallOptions& o, const Scene& base,
   std::vector<std::string> out;
   out.push_back(
       "Case " + o.case_file.filename().string() + ": deadrise " +
-      format_significant(base.wedge.deadrise_deg) + "°, breadth " +
-      format_significant(base.wedge.breadth) + " m, water " +
+      format_significant(base.wedge->geometry.deadrise_deg) + "°, breadth " +
+      format_significant(base.wedge->geometry.breadth) + " m, water " +
       format_significant(base.tank.water_depth) + " m deep, entry speed " +
-      format_significant(base.motion.velocity) + " m/s (a " +
-      format_significant(base.motion.velocity * base.motion.velocity / (2.0 * std::abs(base.gravity))) +
+      format_significant(base.wedge->motion.velocity) + " m/s (a " +
+      format_significant(base.wedge->motion.velocity * base.wedge->motion.velocity / (2.0 * std::abs(base.gravity))) +
       " m drop), dx = " +
       format_significant(base.dx) + " m. Two runs: the body at the water's density, as the "
       "thesis has it, and at its true density " + format_significant(o.true_density) +
@@ -124,7 +124,7 @@ std::vector<std::string> notes(const FreeFallOptions& o, const Scene& base,
     if (!o.judge_decay)
       out.push_back(name + ": not judged at this resolution (dx = " + format_significant(base.dx) +
                     " m: the keel is only " +
-                    format_significant(base.motion.velocity * kWindow / base.dx) +
+                    format_significant(base.wedge->motion.velocity * kWindow / base.dx) +
                     " spacings deep after 20 ms, and the first-contact impulse of a few "
                     "particles dominates); band position " + format_significant(c.band) +
                     " (0 von Kármán, 1 Wagner).");

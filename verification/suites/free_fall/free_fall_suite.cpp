@@ -30,7 +30,7 @@ SuiteResults run_free_fall_suite(const std::filesystem::path& metrics_file,
   r.notes = notes(o, base, compared);
   r.figures = figures(base, compared, true_mass);
   r.tables.push_back(runs_table(compared));
-  DropTestComparison drop = compare_with_drop_test(true_mass, base.wedge.deadrise_deg, o.reference_dirs);
+  DropTestComparison drop = compare_with_drop_test(true_mass, base.wedge->geometry.deadrise_deg, o.reference_dirs);
   r.notes.insert(r.notes.end(), drop.not_found.begin(), drop.not_found.end());
   if (!drop.table.rows.empty()) r.tables.push_back(drop.table);
   r.verdicts = book.finish();

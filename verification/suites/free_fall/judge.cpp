@@ -16,18 +16,18 @@ std::vector<FreeFallState> theory(const Scene& base, double mass, WettedWidth w)
   FreeFallParameters p;
   p.width = w;
   p.mass = mass;
-  p.deadrise = base.wedge.deadrise_deg * kPi / 180.0;
+  p.deadrise = base.wedge->geometry.deadrise_deg * kPi / 180.0;
   p.rho = base.fluid.rho0;
-  p.entry_speed = base.motion.velocity;
+  p.entry_speed = base.wedge->motion.velocity;
   p.gravity = std::abs(base.gravity);
-  p.half_breadth = wedge_outline(base.wedge).right_knuckle.x;
+  p.half_breadth = wedge_outline(base.wedge->geometry).right_knuckle.x;
   return momentum_theory_free_fall(p, base.run.end_time, 2e-4);
 }
 
 double theory_loss(const Scene& base, const std::vector<FreeFallState>& s) {
   std::vector<double> tt, vv;
   for (const auto& x : s) tt.push_back(x.t), vv.push_back(x.velocity);
-  return fluid_speed_loss(base.motion.velocity, std::abs(base.gravity), kWindow, at_time(tt, vv, kWindow));
+  return fluid_speed_loss(base.wedge->motion.velocity, std::abs(base.gravity), kWindow, at_time(tt, vv, kWindow));
 }
 
 }  // namespace

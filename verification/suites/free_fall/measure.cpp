@@ -23,7 +23,7 @@ FallRun run_body(const FreeFallOptions& o, const FallingBody& body) {
   f.t = RunFileReader::series(rr.run_file, "time");
   f.z = RunFileReader::series(rr.run_file, "body_z");
   for (double vy : RunFileReader::series(rr.run_file, "body_vy")) f.v.push_back(-vy);
-  for (int k = 0; k < scene.sensors.count; ++k)
+  for (int k = 0; k < scene.wedge->sensors.count; ++k)
     f.p.push_back(RunFileReader::series(rr.run_file, "sensor_" + std::to_string(k)));
   if (!rr.completed) f.t.clear();
   return f;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/run_record.hpp"
 #include "solver/simulation.hpp"
 #include "solver/tank_geometry.hpp"
 #include "verification/metrics/verdict.hpp"
@@ -149,8 +150,6 @@ void describe(ResolutionRun& r, const Scene& scene, int n) {
   r.dx = scene.dx;
   r.H = lattice_surface(scene);
   r.width = scene.tank.width;
-  r.c0 = scene.sound_speed();
-  r.h = scene.smoothing_length();
   r.end_time = scene.run.end_time;
   r.g = std::abs(scene.gravity);
   r.rho0 = scene.fluid.rho0;
@@ -174,6 +173,10 @@ ResolutionRun measure_resolution(const std::filesystem::path& case_file,
   r.reached = run.simulated_time;
   r.steps = run.steps;
   r.wall = run.wall_seconds;
+  // The numbers the run derived from its scene, as its run file records them.
+  const RunRecord record(run.run_file);
+  r.c0 = record.number("sound_speed");
+  r.h = record.number("smoothing_length");
   if (!r.completed) {
     sampler.drop_sample_of_failed_step(run.steps);
     r.mass_end = kNaN;

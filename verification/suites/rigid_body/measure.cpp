@@ -100,7 +100,7 @@ ForceBalanceMeasure measure_force_balance(const std::filesystem::path& run_dir) 
       fy += mass * Q.ay[i];
       scale += mass * std::hypot(Q.ax[i], Q.ay[i]);
     }
-    const Body& body = *sim.body();
+    const RigidBody& body = *sim.body();
     m.imbalance = std::hypot(fx + body.force_x, fy + body.force_y) / scale;
     m.body_share = std::hypot(body.force_x, body.force_y) / scale;
     return false;  // the first evaluation is what is judged: no step
@@ -116,7 +116,7 @@ FloatingMeasure measure_floating(const std::filesystem::path& run_dir) {
   double H0 = 0.0;
   std::int64_t last_sampled = -1;
   const RunResult r = run(plan, run_dir, [&](const Simulation& sim) {
-    const Body& body = *sim.body();
+    const RigidBody& body = *sim.body();
     if (sim.steps() == 0) {
       const double tb = std::tan(body.outline.deadrise), rho0 = plan.scene.fluid.rho0;
       m.draft = std::sqrt(body.mass.mass * tb / rho0);

@@ -15,16 +15,16 @@ namespace {
 Scene free_wedge(const std::string& check, double dx) {
   Scene s;
   s.name = "rigid_body_" + check;
-  s.kind = SceneKind::Wedge;
+  s.wedge.emplace();
   s.dx = dx;
   s.tank.width = 2.0;
   s.tank.height = 2.0;
   s.tank.water_depth = 1.0;
-  s.wedge.deadrise_deg = 30.0;
-  s.wedge.breadth = 0.4;
-  s.wedge.height = 0.2;
-  s.motion.kind = MotionKind::FreeFall;
-  s.motion.velocity = 0.0;
+  s.wedge->geometry.deadrise_deg = 30.0;
+  s.wedge->geometry.breadth = 0.4;
+  s.wedge->geometry.height = 0.2;
+  s.wedge->motion.kind = MotionKind::FreeFall;
+  s.wedge->motion.velocity = 0.0;
   s.fluid.c0 = 20.0;
   s.output.snapshot_interval = 0.0;
   return s;
@@ -33,7 +33,7 @@ Scene free_wedge(const std::string& check, double dx) {
 // The wedge's particles alone, keel at (keel_x, keel_y).
 Particles body_only(const Scene& s, double keel_x, double keel_y) {
   Particles P;
-  for (const Point2& b : wedge_particles(wedge_outline(s.wedge), s.dx, s.wedge.layers))
+  for (const Point2& b : wedge_particles(wedge_outline(s.wedge->geometry), s.dx, s.wedge->geometry.layers))
     P.add_body(keel_x + b.x, keel_y + b.y, b.x, b.y, s.fluid.rho0);
   return P;
 }
@@ -45,7 +45,7 @@ Particles body_only(const Scene& s, double keel_x, double keel_y) {
 CheckPlan free_fall_in_empty_tank() {
   Scene s = free_wedge("free_fall", 0.02);
   s.gravity = -9.81;
-  s.wedge.drop_height = 0.5;  // contact at sqrt(2 a / g); the run stays well above it
+  s.wedge->geometry.drop_height = 0.5;  // contact at sqrt(2 a / g); the run stays well above it
   Particles body = body_only(s, 1.0, kFreeFallStartY);
   return {s, PreparedStart{std::move(body), Box{-1, -3, 3, 3}}};
 }
@@ -53,8 +53,8 @@ CheckPlan free_fall_in_empty_tank() {
 CheckPlan spinning_body() {
   Scene s = free_wedge("spin", 0.02);
   s.gravity = 0.0;
-  s.motion.rotation = true;
-  s.motion.angular_velocity = kSpinRate;
+  s.wedge->motion.rotation = true;
+  s.wedge->motion.angular_velocity = kSpinRate;
   Particles body = body_only(s, 1.0, 1.0);
   return {s, PreparedStart{std::move(body), Box{-1, -1, 3, 3}}};
 }
@@ -66,7 +66,7 @@ CheckPlan force_balance() {
   s.scheme.viscosity = false;
   s.scheme.shifting = false;
   s.scheme.free_surface_correction = false;
-  const WedgeOutline outline = wedge_outline(s.wedge);
+  const WedgeOutline outline = wedge_outline(s.wedge->geometry);
   Particles P;
   std::mt19937 rng(1993);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -92,8 +92,8 @@ CheckPlan floating_wedge() {
   s.tank.width = 1.0;
   s.tank.height = 0.8;
   s.tank.water_depth = 0.4;
-  s.motion.body_density = 300.0;
-  s.wedge.drop_height = 0.0;
+  s.wedge->motion.body_density = 300.0;
+  s.wedge->geometry.drop_height = 0.0;
   s.run.end_time = 3.0;
   return {s, std::nullopt};
 }

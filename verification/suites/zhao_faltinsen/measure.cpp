@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/scene_physics.hpp"
 #include "verification/metrics/norms.hpp"
 #include "verification/references/interpolation.hpp"
 #include "verification/theory/wedge_theory.hpp"
@@ -136,22 +137,23 @@ std::size_t peak_index(const FunctionSamples& f) {
 }  // namespace
 
 CasePhysics case_physics(const Scene& s) {
+  const DerivedQuantities d = resolve(s);
   CasePhysics p;
-  p.beta = degrees(s.wedge.deadrise_deg);
-  p.V = s.motion.velocity;
+  p.beta = degrees(s.wedge->geometry.deadrise_deg);
+  p.V = s.wedge->motion.velocity;
   p.rho0 = s.fluid.rho0;
-  p.c0 = s.sound_speed();
-  p.T = s.wedge.breadth * std::tan(degrees(s.wedge.deadrise_deg)) / (pi * s.motion.velocity);
-  p.keel_x = s.wedge_keel_x();
+  p.c0 = d.sound_speed;
+  p.T = s.wedge->geometry.breadth * std::tan(degrees(s.wedge->geometry.deadrise_deg)) / (pi * s.wedge->motion.velocity);
+  p.keel_x = d.keel_x;
   p.H = s.tank.water_depth;
-  p.breadth = s.wedge.breadth;
-  p.height = s.wedge.height;
+  p.breadth = s.wedge->geometry.breadth;
+  p.height = s.wedge->geometry.height;
   p.tank_width = s.tank.width;
   p.tank_height = s.tank.height;
   p.gravity = s.gravity;
   p.kernel = s.scheme.kernel;
-  p.h_over_dx = s.scheme.h_over_dx > 0.0 ? s.scheme.h_over_dx : default_h_over_dx(s.scheme.kernel);
-  p.reading = s.sensors.reading == SensorReading::Shepard ? "Shepard" : "linear";
+  p.h_over_dx = d.h_over_dx;
+  p.reading = s.wedge->sensors.reading == SensorReading::Shepard ? "Shepard" : "linear";
   return p;
 }
 
