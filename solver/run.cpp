@@ -44,6 +44,18 @@ std::string format_duration(double s) {
   return o.str();
 }
 
+// Sets back the OpenMP thread count a run changed, so that a run leaves no global state behind.
+class ThreadCountGuard {
+ public:
+  ThreadCountGuard() : before_(omp_get_max_threads()) {}
+  ~ThreadCountGuard() { omp_set_num_threads(before_); }
+  ThreadCountGuard(const ThreadCountGuard&) = delete;
+  ThreadCountGuard& operator=(const ThreadCountGuard&) = delete;
+
+ private:
+  int before_;
+};
+
 std::string join(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : "\n") + x;
@@ -183,7 +195,8 @@ Health run_loop(Simulation& sim, const Scene& scene, const RunOptions& options, 
   // A small tolerance so the last step that lands within rounding of end_time ends the run.
   while (observing && sim.time() < end * (1.0 - 1e-12)) {
     health = sim.step();
-    observing = observe();
+    // A failed step's state is not the flow's: the observer sees healthy states only.
+    observing = health.ok() && observe();
     const bool last = !health.ok() || !observing || sim.time() >= end * (1.0 - 1e-12);
     if (sim.steps() % scene.output.series_every == 0 || last) series.append(sim);
     snapshots.after_step(sim, last);
@@ -251,6 +264,7 @@ bool reusable_run_file(const std::string& path, const Scene& scene) {
 
 RunResult run_scene(const Scene& scene, const RunOptions& options) {
   RunResult result;
+  const ThreadCountGuard restore_threads;  // the caller's OpenMP thread count, after the run
   const int threads = options.threads > 0 ? options.threads : scene.run.threads;
   if (threads > 0) omp_set_num_threads(threads);
   result.threads = omp_get_max_threads();

@@ -25,9 +25,9 @@ struct RunOptions {
   std::string out_dir;       // overrides the scene's output.directory when not empty
   int threads = 0;           // overrides run.threads when > 0
   std::ostream* progress = nullptr;  // progress lines go here (stderr in the CLI); null = silent
-  // Called once the simulation is built and after every step, with the pressure consistent with
-  // the density: for suites that measure what the run file does not hold. The run stops early
-  // when it returns false.
+  // Called once the simulation is built and after every healthy step, with the pressure
+  // consistent with the density: for suites that measure what the run file does not hold. The
+  // run stops early when it returns false. The run sets OpenMP's thread count back when it ends.
   std::function<bool(const Simulation&)> observe;
   std::optional<PreparedStart> prepared;
 };

@@ -1,7 +1,6 @@
 #pragma once
 // A suite's own run: run_scene with an observer that measures what the run file does not hold,
-// the run file written into the suite's run directory, and the OpenMP thread count the suite
-// found restored afterwards (run_scene sets the scene's).
+// the run file written into the suite's run directory.
 #include <cstdint>
 #include <filesystem>
 #include <functional>

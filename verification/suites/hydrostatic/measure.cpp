@@ -71,13 +71,6 @@ class StillWaterSampler {
     return false;
   }
 
-  // A run that fails is observed once more after its failing step; the samples end before it.
-  void drop_sample_of_failed_step(std::int64_t failed_step) {
-    if (last_sampled_step_ != failed_step || r_.t.empty()) return;
-    for (std::vector<double>* v : {&r_.t, &r_.ke, &r_.level, &r_.drift}) v->pop_back();
-    for (std::vector<double>& v : r_.probe_err) v.pop_back();
-  }
-
  private:
   void start(const Simulation& sim);
   void sample(const Simulation& sim);
@@ -88,7 +81,6 @@ class StillWaterSampler {
   const double eps_;
   bool started_ = false;
   double next_ = 0.0, support_ = 0.0;
-  std::int64_t last_sampled_step_ = -1;
   std::vector<double> x0_, y0_;  // start positions by id
 };
 
@@ -125,7 +117,6 @@ void StillWaterSampler::sample(const Simulation& sim) {
     sq += ex * ex + ey * ey;
     ++nf;
   }
-  last_sampled_step_ = sim.steps();
   r_.t.push_back(sim.time());
   r_.ke.push_back(d.kinetic_energy);
   r_.level.push_back(surface_level(P, r_.width, r_.dx, support_));
@@ -178,7 +169,6 @@ ResolutionRun measure_resolution(const std::filesystem::path& case_file,
   r.c0 = record.number("sound_speed");
   r.h = record.number("smoothing_length");
   if (!r.completed) {
-    sampler.drop_sample_of_failed_step(run.steps);
     r.mass_end = kNaN;
     r.psi_end.assign(kBands, kNaN);
   }

@@ -114,8 +114,7 @@ FloatingMeasure measure_floating(const std::filesystem::path& run_dir) {
   m.end_time = plan.scene.run.end_time;
   m.dx = plan.scene.dx;
   double H0 = 0.0;
-  std::int64_t last_sampled = -1;
-  const RunResult r = run(plan, run_dir, [&](const Simulation& sim) {
+  run(plan, run_dir, [&](const Simulation& sim) {
     const RigidBody& body = *sim.body();
     if (sim.steps() == 0) {
       const double tb = std::tan(body.outline.deadrise), rho0 = plan.scene.fluid.rho0;
@@ -127,15 +126,9 @@ FloatingMeasure measure_floating(const std::filesystem::path& run_dir) {
     } else if (sim.steps() % 20 == 0) {
       m.t.push_back(sim.time());
       m.depth.push_back(H0 - body.keel().y);
-      last_sampled = sim.steps();
     }
     return true;
   });
-  // The step that failed is observed too; the samples end before it.
-  if (!r.completed && last_sampled == r.steps) {
-    m.t.pop_back();
-    m.depth.pop_back();
-  }
   return m;
 }
 
