@@ -1,5 +1,6 @@
 #include "solver/scene_checks.hpp"
 
+#include "solver/scene_options.hpp"
 #include "solver/scene_physics.hpp"
 #include "solver/wedge_geometry.hpp"
 
@@ -11,23 +12,22 @@ using toml_reader::show;
 void check_tank(const Scene& s, Loader& L) {
   const TankGeometry& t = s.tank;
   if (t.water_depth > t.height) {
-    L.fail("geometry.water_depth", "expected a still-water depth no larger than the tank height (" +
+    L.fail(key_of(s, &t.water_depth), "expected a still-water depth no larger than the tank height (" +
                                        show(t.height) + " m), got " + show(t.water_depth));
   }
   const double fit = 4.0 * s.dx * (1.0 - 1e-9);
   if (t.width < fit || t.water_depth < fit) {
-    L.fail("geometry.dx", "expected a spacing that fits at least 4 particles across the tank width (" +
+    L.fail(key_of(s, &s.dx), "expected a spacing that fits at least 4 particles across the tank width (" +
                               show(t.width) + " m) and the water depth (" +
                               show(t.water_depth) + " m), got " + show(s.dx));
   }
   for (std::size_t i = 0; i < s.probes.size(); ++i) {
     const Probe& p = s.probes[i];
-    const std::string item = "probes[" + std::to_string(i) + "]";
     if (p.x < 0.0 || p.x > t.width)
-      L.fail(item + ".x", "expected a position inside the tank, 0 <= x <= " + show(t.width) +
+      L.fail(probe_key_of(s, i, &p.x), "expected a position inside the tank, 0 <= x <= " + show(t.width) +
                               " m, got " + show(p.x));
     else if (p.y < 0.0 || p.y > t.height)
-      L.fail(item + ".y", "expected a position inside the tank, 0 <= y <= " + show(t.height) +
+      L.fail(probe_key_of(s, i, &p.y), "expected a position inside the tank, 0 <= y <= " + show(t.height) +
                               " m, got " + show(p.y));
   }
 }
@@ -35,52 +35,53 @@ void check_tank(const Scene& s, Loader& L) {
 // The viscous penalty acts between fluid and a solid, whose viscosity it must exceed.
 void check_scheme(const Scene& s, Loader& L) {
   if (s.scheme.viscous_penalty && !s.wedge.has_value())
-    L.fail("scheme.viscous_penalty", "expected false in a scene without a solid body (kind = \"" +
+    L.fail(key_of(s, &s.scheme.viscous_penalty), "expected false in a scene without a solid body (kind = \"" +
                                          std::string(s.wedge.has_value() ? "wedge" : "tank") +
                                          "\"): the viscous penalty acts between fluid and solid");
   if (s.scheme.viscous_penalty && s.scheme.solid_viscosity <= s.fluid.viscosity)
-    L.fail("scheme.solid_viscosity", "expected a solid viscosity above the fluid's (" +
+    L.fail(key_of(s, &s.scheme.solid_viscosity), "expected a solid viscosity above the fluid's (" +
                                          show(s.fluid.viscosity) + " m^2/s), got " +
                                          show(s.scheme.solid_viscosity));
 }
 
 void check_wedge(const Scene& s, Loader& L) {
   const WedgeGeometry& w = s.wedge->geometry;
-  if (s.wedge->motion.angular_velocity != 0.0 &&
-      !(s.wedge->motion.kind == MotionKind::FreeFall && s.wedge->motion.rotation))
-    L.fail("motion.angular_velocity", "expected 0 unless the body falls freely with rotation = "
-                                      "true, got " + show(s.wedge->motion.angular_velocity));
+  const BodyMotion& m = s.wedge->motion;
+  if (m.angular_velocity != 0.0 &&
+      !(m.kind == MotionKind::FreeFall && m.rotation))
+    L.fail(key_of(s, &m.angular_velocity), "expected 0 unless the body falls freely with rotation = "
+                                      "true, got " + show(m.angular_velocity));
   const double half = 0.5 * w.breadth;
   const double keel = resolve(s).keel_x;
   if (keel - half < 0.0 || keel + half > s.tank.width)
-    L.fail(w.keel_x >= 0.0 ? "wedge.keel_x" : "wedge.breadth",
+    L.fail(key_of(s, w.keel_x >= 0.0 ? &w.keel_x : &w.breadth),
            "expected the wedge (breadth " + show(w.breadth) + " m, keel at x = " + show(keel) +
                " m) to fit inside the tank width " + show(s.tank.width) + " m");
   if (w.height < 2.0 * s.dx)
-    L.fail("wedge.height", "expected a wedge at least 2 dx high, got " + show(w.height));
+    L.fail(key_of(s, &w.height), "expected a wedge at least 2 dx high, got " + show(w.height));
   // A steep wedge whose top cuts its faces below the knuckles is a thin V: its top half-width
   // height / tan(beta) must hold the first particle ring, half a spacing inside each face.
   const bool deadrise_valid = w.deadrise_deg > 0.0 && w.deadrise_deg < 90.0;
   const double top_half = deadrise_valid ? wedge_outline(w).right_knuckle.x : half;
   if (w.breadth < 2.0 * s.dx)
-    L.fail("wedge.breadth", "expected a wedge at least 2 dx wide, got " + show(w.breadth));
+    L.fail(key_of(s, &w.breadth), "expected a wedge at least 2 dx wide, got " + show(w.breadth));
   else if (w.height >= 2.0 * s.dx && top_half < s.dx)
-    L.fail("wedge.deadrise_deg",
+    L.fail(key_of(s, &w.deadrise_deg),
            "expected a wedge at least 2 dx wide at its top: at deadrise " + show(w.deadrise_deg) +
                " deg the faces reach the height " + show(w.height) + " m at a width of " +
                show(2.0 * top_half) + " m, below 2 dx = " + show(2.0 * s.dx) +
-               " m (lower the deadrise or raise wedge.height)");
-  if (s.wedge->motion.kind == MotionKind::ConstantVelocity && !(s.wedge->motion.velocity > 0.0))
-    L.fail("motion.velocity", "expected a positive entry speed for constant_velocity, got " +
-                                  show(s.wedge->motion.velocity));
-  if (s.wedge->motion.kind == MotionKind::FreeFall && w.drop_height > 0.0 && s.gravity >= 0.0 &&
-      !(s.wedge->motion.velocity > 0.0))
-    L.fail("physics.gravity", "expected downward gravity (or a start speed) to bring the falling "
+               " m (lower the deadrise or raise " + key_of(s, &w.height) + ")");
+  if (m.kind == MotionKind::ConstantVelocity && !(m.velocity > 0.0))
+    L.fail(key_of(s, &m.velocity), "expected a positive entry speed for constant_velocity, got " +
+                                  show(m.velocity));
+  if (m.kind == MotionKind::FreeFall && w.drop_height > 0.0 && s.gravity >= 0.0 &&
+      !(m.velocity > 0.0))
+    L.fail(key_of(s, &s.gravity), "expected downward gravity (or a start speed) to bring the falling "
                               "wedge down to the water, got " + show(s.gravity));
-  if (s.wedge->motion.kind == MotionKind::ConstantAcceleration && w.drop_height > 0.0 &&
-      !(s.wedge->motion.velocity > 0.0 || s.wedge->motion.acceleration > 0.0))
-    L.fail("motion.acceleration", "expected a downward acceleration or speed that brings the "
-                                  "wedge down to the water, got " + show(s.wedge->motion.acceleration));
+  if (m.kind == MotionKind::ConstantAcceleration && w.drop_height > 0.0 &&
+      !(m.velocity > 0.0 || m.acceleration > 0.0))
+    L.fail(key_of(s, &m.acceleration), "expected a downward acceleration or speed that brings the "
+                                  "wedge down to the water, got " + show(m.acceleration));
 }
 
 }  // namespace slamsph::scene_schema

@@ -34,6 +34,7 @@ struct Rows {
     Option<R> o;
     o.table = table, o.key = key, o.doc = doc, o.takes = std::move(takes);
     o.text = [field](const R& r) { return toml_text<T>(field(const_cast<R&>(r))); };
+    o.address = [field](const R& r) -> const void* { return &field(const_cast<R&>(r)); };
     return o;
   }
   static Option<R> number(const char* table, const char* key, Field<double> field,
@@ -84,6 +85,7 @@ struct Rows {
       field(r) = options[i].second;
       return true;
     };
+    o.address = [field](const R& r) -> const void* { return &field(const_cast<R&>(r)); };
     o.text = [=](const R& r) {
       for (const auto& option : options)
         if (option.second == field(const_cast<R&>(r))) return toml_reader::quote(option.first);

@@ -1,6 +1,8 @@
 // The case schema: every key of a case file, once.
 #include "solver/scene_options.hpp"
 
+#include <stdexcept>
+
 #include "solver/scene_option_rows.hpp"
 
 namespace slamsph::scene_schema {
@@ -165,6 +167,20 @@ const std::vector<SceneOption>& scene_options() {
     return all;
   }();
   return table;
+}
+
+std::string key_of(const Scene& scene, const void* member) {
+  for (const SceneOption& o : scene_options())
+    if (o.address && (!o.wedge_only || scene.wedge) && o.address(scene) == member) return o.dotted();
+  throw std::logic_error("key_of: no case key sets this member of the scene");
+}
+
+std::string probe_key_of(const Scene& scene, std::size_t index, const void* member) {
+  const Probe& probe = scene.probes.at(index);
+  for (const ProbeOption& o : probe_options())
+    if (o.address && o.address(probe) == member)
+      return std::string(kProbes) + "[" + std::to_string(index) + "]." + o.key;
+  throw std::logic_error("probe_key_of: no probe key sets this member");
 }
 
 const std::vector<ProbeOption>& probe_options() {

@@ -36,6 +36,8 @@ struct Option {
   std::function<bool(toml_reader::Section&, Record&)> read;
   // The member's value as TOML text.
   std::function<std::string(const Record&)> text;
+  // The member itself, by address (null for a key that sets no single member, scene.kind).
+  std::function<const void*(const Record&)> address;
   // The value the resolved options record, when it differs from `text` (c0, h_over_dx, keel_x).
   std::function<std::string(const Record&, const DerivedQuantities&)> resolved;
 
@@ -49,6 +51,13 @@ using ProbeOption = Option<Probe>;
 const std::vector<SceneOption>& scene_options();
 // The keys of one [[probes]] table.
 const std::vector<ProbeOption>& probe_options();
+
+// The dotted key of the option that sets `member`, a member of `scene` (or of its wedge): how the
+// checks and notes name a key without spelling it a second time. Throws std::logic_error for a
+// member that no key sets.
+std::string key_of(const Scene& scene, const void* member);
+// The same for a member of the probe `index` of `scene`: "probes[2].x".
+std::string probe_key_of(const Scene& scene, std::size_t index, const void* member);
 
 // A name that is also used as a file or dataset name: non-empty, one line, no path separator.
 bool valid_name(const std::string& s);

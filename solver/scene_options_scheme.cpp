@@ -80,21 +80,10 @@ std::vector<SceneOption> scheme_options() {
 }
 
 std::vector<SceneOption> run_options() {
-  SceneOption directory;
-  directory.table = "output", directory.key = "directory";
-  directory.takes = "a non-empty directory name";
-  directory.doc = "run files go to <directory>/<scene name>.h5";
-  directory.read = [](toml_reader::Section& t, Scene& s) {
-    std::string v;
-    if (!t.string("directory", v)) return false;
-    if (v.empty()) {
-      t.fail("directory", "expected a non-empty directory name, got \"\"");
-      return false;
-    }
-    s.output.directory = v;
-    return true;
-  };
-  directory.text = [](const Scene& s) { return toml_reader::quote(s.output.directory); };
+  const SceneOption directory = S::string(
+      "output", "directory", [](Scene& s) -> std::string& { return s.output.directory; },
+      {[](const std::string& v) { return !v.empty(); }, "a non-empty directory name"},
+      "run files go to <directory>/<scene name>.h5");
   return {
       S::number("run", "end_time", [](Scene& s) -> double& { return s.run.end_time; },
              {[](double x) { return x > 0.0; }, "a positive number of seconds"},

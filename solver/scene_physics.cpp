@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "solver/scene.hpp"
+#include "solver/scene_options.hpp"
 #include "solver/toml_reader.hpp"
 
 namespace slamsph {
@@ -62,13 +63,13 @@ std::vector<std::string> advisories(const Scene& s, const DerivedQuantities& d) 
   std::vector<std::string> notes;
   const double c0 = d.sound_speed, v = d.entry_speed;
   if (v > 0.0 && c0 < 10.0 * v)
-    notes.push_back("physics.c0 = " + show(c0) + " m/s is " + show(std::round(10.0 * c0 / v) / 10.0) +
+    notes.push_back(scene_schema::key_of(s, &s.fluid.c0) + " = " + show(c0) + " m/s is " + show(std::round(10.0 * c0 / v) / 10.0) +
                     " times the wedge's entry speed " + show(v) +
                     " m/s; the thesis asks for at least 10 times the fastest flow (after (3.33)), "
                     "and the jets run faster than the body");
   const double support = support_factor(s.scheme.kernel) * d.smoothing_length / s.dx;  // in dx
   if (s.tank.wall_layers < support * (1.0 - 1e-9))
-    notes.push_back("geometry.wall_layers = " + std::to_string(s.tank.wall_layers) +
+    notes.push_back(scene_schema::key_of(s, &s.tank.wall_layers) + " = " + std::to_string(s.tank.wall_layers) +
                     " is thinner than the kernel's support, " +
                     show(std::round(100.0 * support) / 100.0) +
                     " dx: fluid next to the walls misses part of its support (the thesis uses 4 "

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "solver/scene.hpp"
+#include "solver/scene_options.hpp"
 #include "solver/scene_physics.hpp"
 
 #ifndef SLAMSPH_SOURCE_DIR
@@ -89,6 +90,27 @@ TEST(SceneOptions, EveryKeyOnceWithADoc) {
     EXPECT_TRUE(seen.count(key)) << key;
 }
 
+// The checks name a key by the member it sets (key_of), so that it is spelled once, in the table:
+// every member a key sets must lead back to that key, and to no other.
+TEST(SceneOptions, EveryMemberLeadsBackToItsKey) {
+  Scene s;
+  s.wedge.emplace();
+  s.probes.push_back({"p", 0.1, 0.2});
+  std::size_t members = 0;
+  for (const scene_schema::SceneOption& o : scene_schema::scene_options()) {
+    if (!o.address) continue;  // scene.kind: the wedge's presence, not a member
+    EXPECT_EQ(scene_schema::key_of(s, o.address(s)), o.dotted());
+    ++members;
+  }
+  EXPECT_EQ(members + 1, scene_schema::scene_options().size());
+  EXPECT_EQ(scene_schema::key_of(s, &s.wedge->geometry.height), "wedge.height");
+  EXPECT_EQ(scene_schema::probe_key_of(s, 0, &s.probes[0].y), "probes[0].y");
+  EXPECT_THROW(scene_schema::key_of(s, &s.source_text), std::logic_error);
+  // A tank has no wedge keys: its members are not looked for.
+  Scene tank;
+  EXPECT_EQ(scene_schema::key_of(tank, &tank.tank.water_depth), "geometry.water_depth");
+}
+
 TEST(SceneOptions, KeysCommandListsEveryKeyWithItsDefault) {
   const std::string out = output_of(std::string(SLAMSPH_CLI) + " keys");
   std::vector<std::string> lines;
@@ -122,7 +144,9 @@ TEST(SceneOptions, DefaultsFileReadsBackToADefaultScene) {
     EXPECT_EQ(read.fluid.c0, expected.fluid.c0);
     EXPECT_EQ(read.scheme.h_over_dx, expected.scheme.h_over_dx);
     ASSERT_EQ(read.wedge.has_value(), expected.wedge.has_value());
-    if (read.wedge) EXPECT_EQ(read.wedge->geometry.keel_x, expected.wedge->geometry.keel_x);
+    if (read.wedge) {
+      EXPECT_EQ(read.wedge->geometry.keel_x, expected.wedge->geometry.keel_x);
+    }
     expect_same_numbers(resolve(read), resolve(expected));
   }
 }
