@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "solver/run.hpp"
-#include "solver/run_file.hpp"
+#include "solver/run_record.hpp"
 
 namespace slamsph::verification::free_fall {
 
@@ -19,12 +19,13 @@ FallRun run_body(const FreeFallOptions& o, const FallingBody& body) {
   f.wall = rr.wall_seconds;
   f.steps = rr.steps;
   f.particles = static_cast<std::int64_t>(rr.particles);
-  f.mass = RunFileReader::double_attribute(rr.run_file, "body_mass");
-  f.t = RunFileReader::series(rr.run_file, "time");
-  f.z = RunFileReader::series(rr.run_file, "body_z");
-  for (double vy : RunFileReader::series(rr.run_file, "body_vy")) f.v.push_back(-vy);
+  const RunRecord run(rr.run_file);
+  f.mass = run.number("body_mass");
+  f.t = run.series("time");
+  f.z = run.series("body_z");
+  for (double vy : run.series("body_vy")) f.v.push_back(-vy);
   for (int k = 0; k < scene.wedge->sensors.count; ++k)
-    f.p.push_back(RunFileReader::series(rr.run_file, "sensor_" + std::to_string(k)));
+    f.p.push_back(run.series("sensor_" + std::to_string(k)));
   if (!rr.completed) f.t.clear();
   return f;
 }

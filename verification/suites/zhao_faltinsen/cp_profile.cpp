@@ -8,28 +8,29 @@
 #include <string>
 #include <vector>
 
-#include "solver/run_file.hpp"
+#include "solver/run_record.hpp"
 #include "verification/references/interpolation.hpp"
 
 namespace slamsph::verification {
 
 WedgeSensorData read_wedge_sensor_data(const std::string& run_file, double beta, double V,
                                        double rho0) {
+  const RunRecord run(run_file);  // opened once for every column
   WedgeSensorData d;
   d.beta = beta;
   d.V = V;
   d.rho0 = rho0;
-  d.arc = RunFileReader::doubles_attribute(run_file, "sensor_arc_lengths");
-  d.time = RunFileReader::series(run_file, "time");
-  d.body_z = RunFileReader::series(run_file, "body_z");
-  d.force_y = RunFileReader::series(run_file, "body_force_y");
+  d.arc = run.numbers("sensor_arc_lengths");
+  d.time = run.series("time");
+  d.body_z = run.series("body_z");
+  d.force_y = run.series("body_force_y");
   for (std::size_t k = 0; k < d.arc.size(); ++k) {
-    d.pressure.push_back(RunFileReader::series(run_file, "sensor_" + std::to_string(k)));
-    d.weight.push_back(RunFileReader::series(run_file, "sensor_" + std::to_string(k) + "_weight"));
+    d.pressure.push_back(run.series("sensor_" + std::to_string(k)));
+    d.weight.push_back(run.series("sensor_" + std::to_string(k) + "_weight"));
     for (const char* name : {"linear", "shepard"}) {
       const std::string column = "sensor_" + std::to_string(k) + "_" + name;
-      if (!RunFileReader::has_series(run_file, column)) continue;
-      d.other.push_back(RunFileReader::series(run_file, column));
+      if (!run.has_series(column)) continue;
+      d.other.push_back(run.series(column));
       d.other_name = name;
     }
   }
