@@ -19,6 +19,7 @@
 #include "solver/series_columns.hpp"
 #include "solver/simulation.hpp"
 #include "solver/version.hpp"
+#include "solver/wall_clock.hpp"
 #include "solver/wedge_geometry.hpp"
 
 namespace slamsph {
@@ -170,16 +171,6 @@ void print_progress(std::ostream& out, const Simulation& sim, double start, doub
     << std::fixed << std::setprecision(3) << rate / 1e6 << " M particle-steps/s\n";
   out << o.str() << std::flush;
 }
-
-class WallClock {
- public:
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
 
 // Steps the simulation to end_time, recording rows and snapshots, until it fails or the observer
 // says stop. The observer sees the simulation once before the first step and after every step.

@@ -14,10 +14,13 @@
 
 #include "solver/cell_grid.hpp"
 #include "solver/particles.hpp"
+#include "solver/wall_clock.hpp"
 #include "verification/metrics/metric_book.hpp"
 #include "verification/metrics/verdict.hpp"
 
 namespace slamsph::verification::suites {
+
+using slamsph::WallClock;
 
 // A case file named as the report may name it: its case folder and file name
 // ("zhao_faltinsen/metrics.toml"), not the directory of the machine that judged it.
@@ -105,16 +108,6 @@ class MetricBook {
   std::vector<Verdict> verdicts_;
   std::set<std::string> recorded_;
   std::vector<std::string> skipped_;
-};
-
-class WallClock {
- public:
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 // n x n fluid particles at spacing 1/n on the unit square, at ((i + 1/2) dx, (j + 1/2) dx), each

@@ -19,7 +19,7 @@ inline constexpr double kSpikeEnd = 0.1;  // first-contact spike window, fractio
 inline constexpr double kJetFraction = 0.1;
 
 // What the run file says about the run itself.
-struct RunRecord {
+struct RunSummary {
   std::string run_file;
   bool completed = false, reused = false;
   std::string failure, diagnosis;
@@ -32,7 +32,7 @@ struct RunRecord {
 struct RunMeasure {
   double dx = 0.0;
   std::string label;  // "6mm"
-  RunRecord run;
+  RunSummary run;
 
   CpProfile pooled;  // Cp(zeta) over the pooling window
   std::size_t pooled_samples = 0;

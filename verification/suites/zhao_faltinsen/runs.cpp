@@ -13,14 +13,14 @@ namespace slamsph::verification::zhao_faltinsen {
 
 namespace {
 
-RunRecord run_afresh(const Scene& scene, const std::string& what, const ZhaoFaltinsenOptions& opt) {
+RunSummary run_afresh(const Scene& scene, const std::string& what, const ZhaoFaltinsenOptions& opt) {
   if (opt.progress) *opt.progress << "zhao_faltinsen: " << what << " ...\n" << std::flush;
   RunOptions ro;
   ro.out_dir = opt.run_dir.string();
   ro.threads = opt.threads;
   ro.progress = opt.progress;
   const RunResult rr = run_scene(scene, ro);
-  RunRecord r;
+  RunSummary r;
   r.run_file = rr.run_file;
   r.completed = rr.completed;
   r.failure = rr.failure;
@@ -34,7 +34,7 @@ RunRecord run_afresh(const Scene& scene, const std::string& what, const ZhaoFalt
   return r;
 }
 
-void read_record(RunRecord& r) {
+void read_record(RunSummary& r) {
   r.wall = RunFileReader::double_attribute(r.run_file, "wall_time_s");
   r.threads = RunFileReader::double_attribute(r.run_file, "threads");
   r.particles = RunFileReader::double_attribute(r.run_file, "particles");
@@ -46,10 +46,10 @@ void read_record(RunRecord& r) {
 
 }  // namespace
 
-RunRecord make_or_reuse_run(const Scene& scene, const std::string& what,
+RunSummary make_or_reuse_run(const Scene& scene, const std::string& what,
                             const ZhaoFaltinsenOptions& opt) {
   const std::string file = (opt.run_dir / (scene.name + ".h5")).string();
-  RunRecord r;
+  RunSummary r;
   if (opt.reuse_runs && reusable_run_file(file, scene)) {
     r.reused = true;
     r.completed = true;

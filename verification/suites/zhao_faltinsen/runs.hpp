@@ -12,7 +12,7 @@ namespace slamsph::verification::zhao_faltinsen {
 
 // Runs (or reuses) the scene and reads the run's own record (wall time, threads, particles, steps,
 // code version, the fastest fluid particle) from its file. `what` names the run in progress lines.
-RunRecord make_or_reuse_run(const Scene& scene, const std::string& what,
+RunSummary make_or_reuse_run(const Scene& scene, const std::string& what,
                             const ZhaoFaltinsenOptions& options);
 
 }  // namespace slamsph::verification::zhao_faltinsen

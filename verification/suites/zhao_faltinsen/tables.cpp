@@ -65,7 +65,7 @@ std::string other_reading_cell(const RunMeasure& m) {
 }
 
 std::vector<std::string> run_row(const CaseResult& cr, const RunMeasure& m, double cf_ref) {
-  const RunRecord& r = m.run;
+  const RunSummary& r = m.run;
   if (!r.completed)
     return {cr.c->name, m.label, g4(r.particles),        g4(r.steps), g3(r.threads),
             g3(r.wall), "",      "failed: " + r.failure, r.diagnosis};
@@ -156,7 +156,7 @@ Table cost_table(const std::vector<CaseResult>& cases) {
   const std::map<std::string, double> thesis = {{"6mm", 9.162}, {"8mm", 3.450}, {"10mm", 1.638}};
   for (const CaseResult& cr : cases)
     for (const RunMeasure& m : cr.runs) {
-      const RunRecord& r = m.run;
+      const RunSummary& r = m.run;
       const auto it = thesis.find(m.label);
       const double ws = r.wall / std::max(1.0, r.steps);
       cost.rows.push_back({m.label, it != thesis.end() ? g4(it->second) : "-", cr.c->name,
