@@ -1,9 +1,9 @@
 // run_scene on a small still tank and a short wedge entry: what the run file says about the run,
 // its declared attributes and columns against README.md, and when a run file is reused.
-#include "solver/scene_physics.hpp"
 #include "solver/run.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +21,7 @@
 #include "solver/run_file.hpp"
 #include "solver/run_record.hpp"
 #include "solver/scene.hpp"
+#include "solver/scene_physics.hpp"
 #include "solver/series_columns.hpp"
 #include "solver/simulation.hpp"
 
@@ -274,5 +275,61 @@ TEST(RunReuse, KeyedOnTheHashOfTheResolvedOptions) {
     file.set_status("completed");
   }
   EXPECT_FALSE(reusable_run_file(old, scene));
+  fs::remove_all(options.out_dir);
+}
+
+// The observer sees the built state and then every step, with the pressure that of the density
+// (3.33) though the corrector leaves it at the half step; returning false ends the run there.
+TEST(RunScene, ObserverSeesEveryStepWithTheCurrentPressureAndCanStopTheRun) {
+  const Scene scene = small_tank("observed", {"run.end_time=0.05"});
+  const TaitEquationOfState eos(scene.fluid.rho0, resolve(scene).sound_speed, scene.fluid.gamma);
+  std::vector<std::int64_t> seen;
+  double worst = 0.0;
+  RunOptions options;
+  options.out_dir = (fs::path(::testing::TempDir()) / "slamsph_observed").string();
+  options.observe = [&](const Simulation& sim) {
+    seen.push_back(sim.steps());
+    const Particles& P = sim.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.phase[i] == static_cast<std::uint8_t>(Phase::Fluid))
+        worst = std::max(worst, std::abs(P.p[i] - eos.pressure(P.rho[i])));
+    return sim.steps() < 5;
+  };
+  const RunResult r = run_scene(scene, options);
+  EXPECT_TRUE(r.completed);
+  EXPECT_EQ(r.steps, 5);
+  EXPECT_EQ(seen, (std::vector<std::int64_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(worst, 0.0);  // the same expression on the same density: equal to the last bit
+  fs::remove_all(options.out_dir);
+}
+
+// A step that fails leaves a state that is not the flow's: the observer never sees it.
+TEST(RunScene, ObserverDoesNotSeeTheFailedStep) {
+  // Acoustic CFL 5 (the CLI's unstable case): the run stops with a diagnosis within a few steps.
+  const Scene scene = small_tank("observed_failure", {"scheme.cfl=5", "run.end_time=5.0"});
+  std::int64_t last_seen = -1;
+  RunOptions options;
+  options.out_dir = (fs::path(::testing::TempDir()) / "slamsph_observed_failure").string();
+  options.observe = [&](const Simulation& sim) {
+    last_seen = sim.steps();
+    return true;
+  };
+  const RunResult r = run_scene(scene, options);
+  ASSERT_FALSE(r.completed);
+  EXPECT_EQ(last_seen, r.steps - 1) << r.diagnosis;
+  fs::remove_all(options.out_dir);
+}
+
+// A run leaves OpenMP's thread count as it found it, whatever count it ran on.
+TEST(RunScene, SetsTheThreadCountBack) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  RunOptions options;
+  options.out_dir = (fs::path(::testing::TempDir()) / "slamsph_threads").string();
+  options.threads = 2;
+  const RunResult r = run_scene(small_tank("threads", {"run.end_time=0.005"}), options);
+  EXPECT_EQ(r.threads, 2);
+  EXPECT_EQ(omp_get_max_threads(), 1);
+  omp_set_num_threads(before);
   fs::remove_all(options.out_dir);
 }
