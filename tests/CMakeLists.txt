@@ -56,3 +56,12 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME structure.limits COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_structure.py
          ${CMAKE_SOURCE_DIR})
 set_tests_properties(structure.limits PROPERTIES LABELS unit TIMEOUT 60)
+
+# Sensitivity of the suites (issue 19): known defects planted one at a time in a scratch copy, each
+# of which its suite must catch (tests/sensitivity/plant_defects.sh). It rebuilds the verification
+# tests several times (about 5 minutes on 2 cores), so it has a label of its own, left out of the
+# default run and run by .ci/run.
+add_test(NAME sensitivity.planted_defects
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sensitivity/plant_defects.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/sensitivity)
+set_tests_properties(sensitivity.planted_defects PROPERTIES LABELS sensitivity TIMEOUT 2400)
