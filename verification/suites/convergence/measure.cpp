@@ -24,6 +24,8 @@ struct PreparedLevel {
   Particles P;
   NeighbourList list;
   std::vector<double> ax_plain, ay_plain, drho_plain;
+  // The viscous term alone (p = 0, no gravity), with and without L.
+  std::vector<double> vx_corr, vy_corr, vx_plain, vy_plain;
 };
 
 // The solver's passes with only the terms under test: no gravity, viscosity, density filter, free
@@ -40,6 +42,34 @@ SchemeConfig pass_config(KernelType type, double h, bool gradient_correction) {
   cfg.params.viscous_factor = 0.0;
   cfg.gradient_correction = gradient_correction;
   return cfg;
+}
+
+// The same passes with only the viscous term of (3.35): uniform viscosity nu (K nu = 8 nu).
+SchemeConfig viscous_config(KernelType type, double h, bool gradient_correction) {
+  SchemeConfig cfg = pass_config(type, h, gradient_correction);
+  cfg.viscosity = true;
+  cfg.params.viscous_factor = kViscousK * kNu;
+  return cfg;
+}
+
+// The viscous rates on a copy of the particles (positions and velocities) at uniform density rho0,
+// so that p = 0 and only the viscous term is left; the copy's own volumes and L, from the same
+// positions and list as those of P.
+void run_viscous_passes(KernelType type, double h, PreparedLevel& L) {
+  const TaitEquationOfState eos(kRho0, kC0, kGamma);
+  const Scheme corrected(viscous_config(type, h, true), eos);
+  const Scheme plain(viscous_config(type, h, false), eos);
+  Particles V = L.P;
+  V.allocate_scratch(corrected.fields() | plain.fields());  // zeroes the scratch fields
+  corrected.kernel_sums(V, L.list, false);
+  for (std::size_t i = 0; i < V.size(); ++i) V.rho[i] = kRho0;
+  corrected.pressure(V);
+  plain.forces(V, L.list);
+  L.vx_plain = V.ax;
+  L.vy_plain = V.ay;
+  corrected.forces(V, L.list);
+  L.vx_corr = V.ax;
+  L.vy_corr = V.ay;
 }
 
 // Velocity field and rho = rho(p), so that the solver's equation of state gives back p. Set after
@@ -79,6 +109,7 @@ PreparedLevel run_solver_passes(KernelType type, int n, double jitter, double h)
   L.ay_plain = L.P.ay;
   L.drho_plain = L.P.drho;
   corrected.forces(L.P, L.list);
+  run_viscous_passes(type, h, L);
   return L;
 }
 
@@ -164,6 +195,8 @@ void accumulate(const PreparedLevel& L, const WindowFields& w, const std::vector
   ErrorNorm &cont_plain = out.ops["continuity_plain"], &cont_corr = out.ops["continuity_corrected"];
   Gap &gap_grad = out.gaps["gradient_plain"], &gap_diff = out.gaps["gradient_difference"];
   Gap &gap_mom = out.gaps["momentum_plain"], &gap_cont = out.gaps["continuity_plain"];
+  ErrorNorm &visc_plain = out.ops["viscous_plain"], &visc_corr = out.ops["viscous_corrected"];
+  Gap& gap_visc = out.gaps["viscous_plain"];
   const double lin_norm = std::hypot(kLinearDx, kLinearDy);
   out.interior = w.inside.size();
   for (std::size_t k = 0; k < w.inside.size(); ++k) {
@@ -191,6 +224,11 @@ void accumulate(const PreparedLevel& L, const WindowFields& w, const std::vector
     cont_plain.add(rate_p, 0.0, -div, 0.0);
     cont_corr.add(rate_c, 0.0, -div, 0.0);
     gap_cont.add(rate_p, 0.0, rate_c, 0.0, -div, 0.0);
+    // Viscous term: nu (lap u + 2 grad div u) = -24 pi^2 nu u for this u (fields.hpp).
+    const double vex = viscous_rate_factor() * P.vx[i], vey = viscous_rate_factor() * P.vy[i];
+    visc_plain.add(L.vx_plain[i], L.vy_plain[i], vex, vey);
+    visc_corr.add(L.vx_corr[i], L.vy_corr[i], vex, vey);
+    gap_visc.add(L.vx_plain[i], L.vy_plain[i], L.vx_corr[i], L.vy_corr[i], vex, vey);
   }
 }
 

@@ -6,7 +6,8 @@ const std::vector<std::string>& operator_list() {
   static const std::vector<std::string> v = {
       "interpolation_plain", "interpolation_shepard", "gradient_plain",
       "gradient_difference", "gradient_corrected",    "momentum_plain",
-      "momentum_corrected",  "continuity_plain",      "continuity_corrected"};
+      "momentum_corrected",  "continuity_plain",      "continuity_corrected",
+      "viscous_plain",       "viscous_corrected"};
   return v;
 }
 

@@ -19,6 +19,8 @@ inline constexpr double kMarginSupports = 2.0;
 inline constexpr double kP0 = 1000.0;  // Pa: rho = rho0 (1 + p/B)^(1/7) stays within 0.1 % of rho0
 inline constexpr double kU = 1.0;      // m/s
 inline constexpr double kRho0 = 1000.0, kC0 = 40.0, kGamma = 7.0;
+// Kinematic viscosity of the viscous-term measurement (the term is linear in nu).
+inline constexpr double kNu = 1.0;  // m^2/s
 
 // The names used in metric names and verdict case names. Function-local statics: the test
 // registers its data-driven cases from these lists during static initialisation.
