@@ -23,6 +23,7 @@ defects=(
   "corrector position first order|solver/time_integration.cpp|P.x[i] = P.x_n[i] + half * (P.vx_n[i] + P.vx[i]);|P.x[i] = P.x_n[i] + dt * P.vx_n[i];|temporal_order"
   "predictor density a full step|solver/time_integration.cpp|P.rho[i] = P.rho_n[i] + half * P.drho[i];|P.rho[i] = P.rho_n[i] + dt * P.drho[i];|temporal_order"
   "body position first order|solver/rigid_body.cpp|const double wn = fraction < 1.0 ? 0.0 : 0.5, ws = fraction < 1.0 ? 1.0 : 0.5;|const double wn = fraction < 1.0 ? 0.0 : 1.0, ws = fraction < 1.0 ? 1.0 : 0.0;|temporal_order"
+  "viscous term doubled along x|solver/terms/momentum.hpp|P.ax[i] = rate(P, i, px, vx);|P.ax[i] = rate(P, i, px, 2.0 * vx);|derivative_convergence"
 )
 
 build
