@@ -103,7 +103,7 @@ void record_derived(RunFile& file, const Simulation& sim) {
   const DerivedQuantities& d = sim.derived();
   file.set_attribute("smoothing_length", d.smoothing_length);
   file.set_attribute("sound_speed", d.sound_speed);
-  file.set_attribute("tait_b", sim.scheme().eos().B);
+  file.set_attribute("tait_b", d.tait_stiffness);
   file.set_attribute("first_dt", sim.initial_dt());
   file.set_attribute("entry_speed", d.entry_speed);
   file.set_attribute("contact_delay_s", d.contact_delay);

@@ -146,8 +146,6 @@ TEST(HarnessSearchPath, FoundReferenceIsNamedByFileAndEntryWithoutItsDirectory) 
   ASSERT_TRUE(found.has_value());
   EXPECT_EQ(found->path(), dir.path() / "env2" / curve);
   EXPECT_EQ(found->name(), curve + " from SLAMSPH_REFERENCE_PATH entry 2");
-  // What a note prints through string() is the name.
-  EXPECT_EQ(found->string(), found->name());
   // It opens as the file.
   const fs::path& opened = *found;
   EXPECT_TRUE(fs::is_regular_file(opened));

@@ -34,9 +34,6 @@ class FoundReference {
   operator const std::filesystem::path&() const { return file_; }
   // The name for a report: holds no directory of the machine that found the file.
   const std::string& name() const { return name_; }
-  // The name, not the path: notes print a found reference through string(), like a path, and
-  // must not carry the machine's directories. Open the file through path().
-  const std::string& string() const { return name_; }
 
  private:
   std::filesystem::path file_;

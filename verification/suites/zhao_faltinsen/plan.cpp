@@ -147,7 +147,7 @@ CaseResult case_with_references(const ZhaoFaltinsenCase& c,
     std::string prov;
     for (const std::string& line : cr.curve->provenance) prov += (prov.empty() ? "" : " / ") + line;
     notes.provenance.push_back(fmt::format("Digitised curve for {} deg: `{}` ({}).", c.deadrise_deg,
-                                           path->string(), prov));
+                                           path->name(), prov));
   }
   return cr;
 }
