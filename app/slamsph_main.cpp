@@ -26,6 +26,7 @@
 #include <filesystem>
 
 #include "verification/report/results.hpp"
+#include "verification/suites/wedge_comparison/wedge_comparison.hpp"
 #include "verification/theory/similarity_solution.hpp"
 #endif
 
@@ -247,6 +248,28 @@ int similarity_command(double deadrise, const std::string& out_dir, bool fine) {
     return 1;
   }
 }
+
+// slamsph compare RUN.h5 ... [--curve CSV ...] [--out DIR] [--name NAME]: wedge runs measured
+// against the similarity solution of their deadrise and the supplied curves, as a report.
+int compare_command(const slamsph::verification::WedgeComparisonOptions& options,
+                    const std::string& out_dir) {
+  namespace v = slamsph::verification;
+  try {
+    const v::WedgeComparison c = v::compare_wedge_runs(options);
+    v::write_suite_results(c.results, out_dir);
+    v::write_report(c.results, out_dir);
+    for (const std::string& line : c.lines) std::cout << "compare: " << line << "\n";
+    std::cout << "compare: " << (std::filesystem::path(out_dir) / (options.name + ".md")).string()
+              << "\n";
+    return 0;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "slamsph: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "slamsph: error: " << e.what() << "\n";
+    return 1;
+  }
+}
 #endif
 
 }  // namespace
@@ -295,6 +318,28 @@ int main(int argc, char** argv) {
   bool similarity_fine = false;
   similarity->add_flag("--fine", similarity_fine,
                        "The reference grid (half the coarse spacing; several times slower)");
+
+  auto* compare = app.add_subcommand(
+      "compare",
+      "Measure constant-velocity wedge runs against the similarity solution of their deadrise "
+      "and supplied Cp(zeta) curves: a report");
+  slamsph::verification::WedgeComparisonOptions compare_options;
+  std::string compare_out = ".";
+  compare->add_option("runs", compare_options.run_files,
+                      "Run files (HDF5); runs of one case at several dx form a ladder")
+      ->required();
+  compare->add_option("--curve", compare_options.curves,
+                      "A Cp(zeta) curve to compare with (reference-curve CSV: '#' provenance "
+                      "lines, a header, zeta,Cp rows); may be given more than once");
+  compare->add_option("--out", compare_out, "Output directory")->capture_default_str();
+  compare->add_option("--name", compare_options.name, "Report name ([a-z0-9_]+)")
+      ->capture_default_str()
+      ->check([](const std::string& n) {
+        const bool ok = !n.empty() && std::all_of(n.begin(), n.end(), [](char ch) {
+          return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_';
+        });
+        return ok ? std::string() : std::string("a name of [a-z0-9_]+");
+      });
 #endif
 
   try {
@@ -318,6 +363,7 @@ int main(int argc, char** argv) {
 #ifdef SLAMSPH_HAVE_VERIFICATION
   if (*report) return report_command(suites, results_dir, reports_dir);
   if (*similarity) return similarity_command(deadrise, similarity_out, similarity_fine);
+  if (*compare) return compare_command(compare_options, compare_out);
 #endif
   return 2;
 }

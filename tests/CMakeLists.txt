@@ -97,6 +97,16 @@ foreach(preset thesis riemann delta_plus)
   set_tests_properties(cli.preset_smoke_${preset} PROPERTIES LABELS "unit;cli" TIMEOUT 300)
 endforeach()
 
+# `slamsph compare` on a wedge entry no suite plans (45 deg, V = 2 m/s, a 0.3 m wedge; about 10 s
+# on one core): the report, a supplied curve that is the similarity solution itself giving the
+# same norms, and bad input refused with one line (tests/cli/compare.sh).
+if(TARGET slamsph_suites)
+  add_test(NAME cli.compare
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare.sh $<TARGET_FILE:slamsph>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases)
+  set_tests_properties(cli.compare PROPERTIES LABELS "unit;cli" TIMEOUT 300)
+endif()
+
 # Structure limits of issue 13: no function over 100 lines and no file over 500 under solver/ and
 # verification/ (scripts/check_structure.py prints every offender).
 add_test(NAME structure.limits COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/check_structure.py

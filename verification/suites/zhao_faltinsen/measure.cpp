@@ -30,16 +30,9 @@ double lower_face_against_mlm(const CpProfile& pooled, double beta) {
   return r.empty() ? nan : norms_of(e).l2 / norms_of(r).l2;
 }
 
-// The pooled profile against the case's own digitised curve, over [-1, zeta_cut].
+// The pooled profile against the case's similarity curve.
 CurveComparison against_curve(const CaseResult& cr, const CpProfile& pooled) {
-  std::vector<double> z, c;
-  for (std::size_t i = 0; i < pooled.zeta.size(); ++i)
-    if (pooled.zeta[i] <= cr.zeta_cut) {
-      z.push_back(pooled.zeta[i]);
-      c.push_back(pooled.cp[i]);
-    }
-  const Interpolant ref(*cr.curve, InterpolationMethod::Steffen);
-  return compare_to_reference(z, c, ref);
+  return profile_against_curve(pooled, *cr.curve, cr.zeta_cut);
 }
 
 // The pooled profile, its peak, the peak's spread over sub-windows, the contact and the force.
@@ -148,6 +141,18 @@ std::size_t peak_index(const FunctionSamples& f) {
 }
 
 }  // namespace
+
+CurveComparison profile_against_curve(const CpProfile& pooled, const ReferenceCurve& curve,
+                                      double zeta_cut) {
+  std::vector<double> z, c;
+  for (std::size_t i = 0; i < pooled.zeta.size(); ++i)
+    if (pooled.zeta[i] <= zeta_cut) {
+      z.push_back(pooled.zeta[i]);
+      c.push_back(pooled.cp[i]);
+    }
+  const Interpolant ref(curve, InterpolationMethod::Steffen);
+  return compare_to_reference(z, c, ref);
+}
 
 CasePhysics case_physics(const Scene& s) {
   const DerivedQuantities d = resolve(s);

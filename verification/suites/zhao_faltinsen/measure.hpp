@@ -135,6 +135,11 @@ double jet_start(const ReferenceCurve& curve);
 // has fallen to half the peak.
 double peak_fall_width(const ReferenceCurve& curve);
 
+// The pooled profile against a curve over zeta <= zeta_cut (the compared window: the jet left
+// out), Steffen-interpolated (throws where no point of the profile lies within the curve's range).
+CurveComparison profile_against_curve(const CpProfile& pooled, const ReferenceCurve& curve,
+                                      double zeta_cut);
+
 // Every number of one completed run (throws where the run file leaves nothing to measure).
 void measure_run(const CaseResult& cr, RunMeasure& m);
 

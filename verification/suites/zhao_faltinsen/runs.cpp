@@ -46,6 +46,14 @@ void read_record(RunSummary& r) {
 
 }  // namespace
 
+RunSummary recorded_run(const std::string& run_file) {
+  RunSummary r;
+  r.run_file = run_file;
+  r.completed = RunFileReader::string_attribute(run_file, "status") == "completed";
+  read_record(r);
+  return r;
+}
+
 RunSummary make_or_reuse_run(const Scene& scene, const std::string& what,
                             const ZhaoFaltinsenOptions& opt) {
   const std::string file = (opt.run_dir / (scene.name + ".h5")).string();

@@ -12,6 +12,10 @@ namespace slamsph::verification::zhao_faltinsen {
 
 // Runs (or reuses) the scene and reads the run's own record (wall time, threads, particles, steps,
 // code version, the fastest fluid particle) from its file. `what` names the run in progress lines.
+// What a run file records of its run (wall time, threads, particles, steps, code version, the
+// fastest fluid particle); `completed` from its status.
+RunSummary recorded_run(const std::string& run_file);
+
 RunSummary make_or_reuse_run(const Scene& scene, const std::string& what,
                             const ZhaoFaltinsenOptions& options);
 

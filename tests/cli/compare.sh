@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# `slamsph compare` on a wedge entry that no suite plans (tests/cli/cases/wedge_45deg_2mps.toml:
+# 45 deg, V = 2 m/s, a 0.3 m wedge): it measures the run, writes the report, and a supplied curve
+# that is the in-house similarity solution itself (written by `slamsph similarity`) gives the same
+# relative L2 as the similarity reference, the same points through the same interpolation over
+# the same window. Bad input exits 2 with one line naming the file and writes nothing.
+# usage: compare.sh SLAMSPH CASE_DIR
+set -u
+cli=$1; cases=$2
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+fail() { echo "FAIL: $*"; for f in "$out"/*.txt; do echo "--- $f:"; cat "$f"; done; exit 1; }
+
+"$cli" run "$cases/wedge_45deg_2mps.toml" --out "$out/runs" --threads 1 --quiet \
+  >"$out/run.txt" 2>&1 || fail "the run failed"
+run="$out/runs/wedge_45deg_2mps.h5"
+"$cli" similarity --deadrise 45 --out "$out/sim" >"$out/sim.txt" 2>&1 || fail "similarity failed"
+
+status=0
+"$cli" compare "$run" --curve "$out/sim/similarity_45deg.csv" --out "$out/cmp" \
+  >"$out/compare.txt" 2>"$out/compare_err.txt" || status=$?
+[ "$status" -eq 0 ] || fail "compare exit status $status"
+for f in compare.md compare.html compare.results.toml compare_cp_deadrise_45.png; do
+  [ -s "$out/cmp/$f" ] || fail "compare wrote no $f"
+done
+line=$(grep -F 'deadrise_45 (thesis) dx = 10mm (delta/dx' "$out/compare.txt") || fail "no run line"
+curve=$(grep -F 'against similarity_45deg.csv' "$out/compare.txt") || fail "no curve line"
+l2_ref=$(sed -n 's/.*rel L2 \([0-9.e+-]*\)$/\1/p' <<<"$line")
+l2_curve=$(sed -n 's/.*, L2 \([0-9.e+-]*\), Linf.*/\1/p' <<<"$curve")
+[ -n "$l2_ref" ] && [ "$l2_ref" = "$l2_curve" ] ||
+  fail "rel L2 against the similarity reference ($l2_ref) and against its own curve ($l2_curve) differ"
+grep -qF 'similarity_45deg.csv' "$out/cmp/compare.md" || fail "the report does not name the curve"
+if grep -q "$out" "$out/cmp/compare.md" "$out/cmp/compare.results.toml"; then
+  fail "the report names an absolute path of this machine"
+fi
+
+# Bad input: exit 2, one line on stderr with the expected text, no output directory.
+expect_error() {
+  local text=$1; shift
+  local s=0
+  "$cli" compare "$@" --out "$out/bad" >"$out/bad_out.txt" 2>"$out/bad_err.txt" || s=$?
+  [ "$s" -eq 2 ] || fail "compare $*: exit status $s, expected 2"
+  [ "$(grep -c '' "$out/bad_err.txt")" -eq 1 ] || fail "compare $*: expected one line on stderr"
+  grep -qF -- "$text" "$out/bad_err.txt" || fail "compare $*: stderr does not say: $text"
+  [ ! -e "$out/bad" ] || fail "compare $*: wrote $out/bad"
+}
+"$cli" run "$cases/wedge_45deg_2mps.toml" --set run.end_time=0.02 --set scene.name='"short"' \
+  --out "$out/runs" --threads 1 --quiet >"$out/short.txt" 2>&1 || fail "the short run failed"
+expect_error "ends at T = B tan(beta) / (pi V) = 0.04775 s" "$out/runs/short.h5"
+"$cli" run "$cases/wedge_45deg_2mps.toml" --set run.end_time=0.002 --set scene.name='"fall"' \
+  --set motion.kind='"free_fall"' --out "$out/runs" --threads 1 --quiet >"$out/fall.txt" 2>&1 ||
+  fail "the free-fall run failed"
+expect_error 'motion.kind = "free_fall"' "$out/runs/fall.h5"
+expect_error "cannot open the file" "$cases/wedge_45deg_2mps.toml"
+expect_error "runs of one case at one spacing" "$run" "$run"
+printf '# a curve with a bad row\nzeta,Cp\n0.1,2\n0.2,abc\n' >"$out/bad.csv"
+expect_error "bad.csv:4: malformed number 'abc'" "$run" --curve "$out/bad.csv"
+echo "compare: run line: $line"
+echo "compare: curve line: $curve"
