@@ -26,7 +26,7 @@
 #include <filesystem>
 
 #include "verification/report/results.hpp"
-#include "verification/suites/wedge_comparison/wedge_comparison.hpp"
+#include "verification/suites/compare/compare.hpp"
 #include "verification/theory/similarity_solution.hpp"
 #endif
 
@@ -249,13 +249,14 @@ int similarity_command(double deadrise, const std::string& out_dir, bool fine) {
   }
 }
 
-// slamsph compare RUN.h5 ... [--curve CSV ...] [--out DIR] [--name NAME]: wedge runs measured
-// against the similarity solution of their deadrise and the supplied curves, as a report.
-int compare_command(const slamsph::verification::WedgeComparisonOptions& options,
+// slamsph compare RUN.h5 ... [--curve CSV ...] [--settle S] [--out DIR] [--name NAME]: wedge runs
+// measured against the similarity solution of their deadrise and the supplied curves, still tanks
+// against hydrostatics, as a report.
+int compare_command(const slamsph::verification::CompareOptions& options,
                     const std::string& out_dir) {
   namespace v = slamsph::verification;
   try {
-    const v::WedgeComparison c = v::compare_wedge_runs(options);
+    const v::RunComparison c = v::compare_runs(options);
     v::write_suite_results(c.results, out_dir);
     v::write_report(c.results, out_dir);
     for (const std::string& line : c.lines) std::cout << "compare: " << line << "\n";
@@ -321,9 +322,9 @@ int main(int argc, char** argv) {
 
   auto* compare = app.add_subcommand(
       "compare",
-      "Measure constant-velocity wedge runs against the similarity solution of their deadrise "
-      "and supplied Cp(zeta) curves: a report");
-  slamsph::verification::WedgeComparisonOptions compare_options;
+      "Measure run files: constant-velocity wedges against the similarity solution of their "
+      "deadrise and supplied Cp(zeta) curves, still tanks against hydrostatics: a report");
+  slamsph::verification::CompareOptions compare_options;
   std::string compare_out = ".";
   compare->add_option("runs", compare_options.run_files,
                       "Run files (HDF5); runs of one case at several dx form a ladder")
@@ -331,6 +332,10 @@ int main(int argc, char** argv) {
   compare->add_option("--curve", compare_options.curves,
                       "A Cp(zeta) curve to compare with (reference-curve CSV: '#' provenance "
                       "lines, a header, zeta,Cp rows); may be given more than once");
+  compare->add_option("--settle", compare_options.settle_time,
+                      "Still tanks: start of the averaging window [s] (default: the hydrostatic "
+                      "suite's settling time, 0.5 s)")
+      ->check(CLI::Range(0.0, 1e9));
   compare->add_option("--out", compare_out, "Output directory")->capture_default_str();
   compare->add_option("--name", compare_options.name, "Report name ([a-z0-9_]+)")
       ->capture_default_str()

@@ -3,7 +3,9 @@
 # 45 deg, V = 2 m/s, a 0.3 m wedge): it measures the run, writes the report, and a supplied curve
 # that is the in-house similarity solution itself (written by `slamsph similarity`) gives the same
 # relative L2 as the similarity reference, the same points through the same interpolation over
-# the same window. Bad input exits 2 with one line naming the file and writes nothing.
+# the same window. A small still tank's probe excess equals the time mean of (p - rho0 g d) /
+# (rho0 g H) taken here from the run file's rows by h5dump and awk. Bad input exits 2 with one
+# line naming the file and writes nothing.
 # usage: compare.sh SLAMSPH CASE_DIR
 set -u
 cli=$1; cases=$2
@@ -55,5 +57,24 @@ expect_error "cannot open the file" "$cases/wedge_45deg_2mps.toml"
 expect_error "runs of one case at one spacing" "$run" "$run"
 printf '# a curve with a bad row\nzeta,Cp\n0.1,2\n0.2,abc\n' >"$out/bad.csv"
 expect_error "bad.csv:4: malformed number 'abc'" "$run" --curve "$out/bad.csv"
+# The still tank: compare's time mean against the one computed here from the same rows.
+"$cli" run "$cases/tank_small_probe.toml" --out "$out/runs" --threads 1 --quiet >"$out/tank.txt" 2>&1 ||
+  fail "the tank run failed"
+tank="$out/runs/tank_small_probe.h5"
+"$cli" compare "$tank" --settle 0.1 --out "$out/tcmp" >"$out/tcompare.txt" 2>&1 || fail "compare (tank) failed"
+tline=$(grep -F 'tank_small_probe.h5 (thesis): probe depth_200mm (depth 0.2 m): time-mean excess' \
+  "$out/tcompare.txt") || fail "no tank line"
+mean_cli=$(sed -n 's/.*time-mean excess \([-+0-9.]*\) %.*/\1/p' <<<"$tline")
+column() { h5dump -d "/series/$1" -y -w 0 "$tank" | sed -n '/DATA {/,/}/p' | sed '1d;$d' | tr -d ' \n' | tr ',' '\n'; }
+# rho0 = 1000 kg/m^3, g = 9.81 m/s^2 (the case's defaults), H = 0.3 m, probe y = 0.1 m: d = 0.2 m.
+mean_here=$(paste <(column time) <(column probe_depth_200mm) |
+  awk '$1 >= 0.1 - 1e-12 { s += ($2 - 1000 * 9.81 * 0.2) / (1000 * 9.81 * 0.3); n++ }
+       END { if (n) printf "%+.2f", 100 * s / n }')
+[ -n "$mean_cli" ] && [ "$mean_cli" = "$mean_here" ] ||
+  fail "tank time-mean excess: compare says $mean_cli %, the rows give $mean_here %"
+expect_error "not past the settling time 0.5 s" "$tank"
+expect_error "no run file given is a wedge run" "$tank" --curve "$out/sim/similarity_45deg.csv"
+
 echo "compare: run line: $line"
+echo "compare: tank line: $tline"
 echo "compare: curve line: $curve"

@@ -11,6 +11,7 @@
 #include "verification/metrics/verdict.hpp"
 #include "verification/suites/common/observed_run.hpp"
 #include "verification/suites/hydrostatic/plan.hpp"
+#include "verification/suites/hydrostatic/windows.hpp"
 
 namespace slamsph::verification::hydrostatic {
 
@@ -122,9 +123,8 @@ void StillWaterSampler::sample(const Simulation& sim) {
   r_.level.push_back(surface_level(P, r_.width, r_.dx, support_));
   r_.drift.push_back(nf > 0 ? std::sqrt(sq / static_cast<double>(nf)) / r_.dx : kNaN);
   for (std::size_t k = 0; k < probes_.size(); ++k) {
-    const double depth = r_.H - probes_[k].y;
-    r_.probe_err[k].push_back((sim.probe(probes_[k].x, probes_[k].y).pressure - r_.rho0 * r_.g * depth) /
-                              r_.rho_g_H);
+    r_.probe_err[k].push_back(hydrostatic_excess(sim.probe(probes_[k].x, probes_[k].y).pressure,
+                                                 probes_[k].y, r_.H, r_.rho0, r_.g));
   }
   if (sim.time() >= plan_.settle_time - 1e-12) {
     const double xc = 0.5 * r_.width;

@@ -14,6 +14,11 @@ bool inside(double t, double lo, double hi) { return t >= lo - 1e-12 && t <= hi 
 
 }  // namespace
 
+double hydrostatic_excess(double p, double y, double H, double rho0, double g) {
+  const double depth = H - y;
+  return (p - rho0 * g * depth) / (rho0 * g * H);
+}
+
 double window_mean(const std::vector<double>& t, const std::vector<double>& v, double lo, double hi) {
   double s = 0.0;
   std::size_t n = 0;

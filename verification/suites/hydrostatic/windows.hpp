@@ -5,6 +5,10 @@
 
 namespace slamsph::verification::hydrostatic {
 
+// A probe's error as the suite judges it: (p - rho0 g d) / (rho0 g H) at depth d = H - y below
+// the still surface (y above the tank's floor).
+double hydrostatic_excess(double p, double y, double H, double rho0, double g);
+
 // Mean of v over the samples with t in [lo, hi]; NaN when none.
 double window_mean(const std::vector<double>& t, const std::vector<double>& v, double lo, double hi);
 

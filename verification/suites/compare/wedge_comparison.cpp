@@ -1,4 +1,4 @@
-#include "verification/suites/wedge_comparison/wedge_comparison.hpp"
+#include "verification/suites/compare/compare_parts.hpp"
 
 #include <fmt/format.h>
 
@@ -15,11 +15,9 @@
 #include "solver/run_file.hpp"
 #include "solver/run_record.hpp"
 #include "solver/scene.hpp"
-#include "solver/version.hpp"
 #include "verification/metrics/norms.hpp"
 #include "verification/metrics/verdict.hpp"
 #include "verification/references/interpolation.hpp"
-#include "verification/suites/common/suite_support.hpp"
 #include "verification/suites/zhao_faltinsen/cp_profile.hpp"
 #include "verification/suites/zhao_faltinsen/figures.hpp"
 #include "verification/suites/zhao_faltinsen/ladder.hpp"
@@ -30,7 +28,7 @@
 #include "verification/suites/zhao_faltinsen/similarity_reference.hpp"
 #include "verification/suites/zhao_faltinsen/tables.hpp"
 
-namespace slamsph::verification {
+namespace slamsph::verification::compare {
 
 namespace {
 
@@ -38,11 +36,6 @@ using namespace zhao_faltinsen;
 
 std::string g3(double v) { return format_significant(v, 3); }
 std::string g4(double v) { return format_significant(v, 4); }
-
-// A file as reports name it: its name alone (reports carry no absolute path of the machine).
-std::string file_name(const std::string& path) {
-  return std::filesystem::path(path).filename().string();
-}
 
 // One run file, read and checked.
 struct InputRun {
@@ -64,10 +57,6 @@ InputRun read_input_run(const std::string& path) {
     throw std::invalid_argument(fmt::format("compare: {}", e.what()));
   }
   const std::string name = file_name(path);
-  if (!in.scene.wedge)
-    throw std::invalid_argument(fmt::format(
-        "compare: {}: a still-tank run (scene.kind = \"tank\"); compare measures wedge entries",
-        name));
   if (in.scene.wedge->motion.kind != MotionKind::ConstantVelocity)
     throw std::invalid_argument(fmt::format(
         "compare: {}: motion.kind = \"{}\"; the similarity solution it is compared with is that of "
@@ -311,7 +300,7 @@ RunMeasure measured(const CaseResult& cr, const InputRun& in, std::vector<std::s
 // Every run's pooled profile against each supplied curve, and the curves in the Cp figures.
 void compare_curves(const std::vector<ReferenceCurve>& curves,
                     const std::vector<std::string>& paths, const std::vector<CaseResult>& cases,
-                    WedgeComparison& out) {
+                    RunComparison& out) {
   std::vector<CurveRow> rows;
   for (std::size_t k = 0; k < curves.size(); ++k) {
     const ReferenceCurve& c = curves[k];
@@ -357,24 +346,38 @@ std::vector<std::string> comparison_notes(const std::vector<CaseResult>& cases,
       "their files' comment lines say.");
   notes.insert(notes.end(), refs.provenance.begin(), refs.provenance.end());
   for (const std::string& n : odd_run_notes(cases)) notes.push_back(n);
-  notes.push_back(
-      "Measured, not judged: no metric file holds tolerances for these runs. The suites that "
-      "judge (verification/cases/zhao_faltinsen) use these same measurements with their reasons.");
-  return notes;
+  for (const CaseResult& cr : cases) {
+    // Above about 40 deg the similarity pressure is largest at the keel and has no spray-root
+    // peak: the pooled Cp_max then sets the largest bin anywhere against the keel's value.
+    if (cr.own_curve() && *cr.ref_zeta < -0.9)
+      notes.push_back(fmt::format(
+          "{}: at {} deg the similarity pressure is largest at the keel (Cp {} at zeta {}), with "
+          "no spray-root peak; Cp_max and its zeta set the largest pooled bin against that value. "
+          "The force coefficients, the band means and the norms of Cp(zeta) are the comparison "
+          "here.",
+          cr.label(), cr.c->deadrise_deg, g4(*cr.ref_cp), g3(*cr.ref_zeta)));
+    for (const RunMeasure& m : cr.runs)
+      if (m.peak_spread.count < 2)
+        notes.push_back(fmt::format(
+            "{} dx = {}: the peak bin (Cp {} at zeta {}) holds readings from {} of the {} "
+            "sub-windows of 0.05 T: a passing transient rather than a pooled peak, and its "
+            "standard error is not defined.",
+            cr.label(), m.label, g4(m.peak.cp), g3(m.peak.zeta), m.peak_spread.count,
+            kSpreadWindows));
+  }
+  // Cases of one deadrise share the similarity solution and its provenance line.
+  std::vector<std::string> unique;
+  for (std::string& n : notes)
+    if (std::find(unique.begin(), unique.end(), n) == unique.end()) unique.push_back(std::move(n));
+  return unique;
 }
 
 }  // namespace
 
-WedgeComparison compare_wedge_runs(const WedgeComparisonOptions& opt) {
-  const suites::WallClock clock;
-  if (opt.run_files.empty()) throw std::invalid_argument("compare: no run file given");
-  const std::vector<ReferenceCurve> curves = read_curves(opt.curves);
-  const std::vector<std::vector<InputRun>> ladders = ladders_of(opt.run_files);
-
-  WedgeComparison out;
-  out.results.suite = opt.name;
-  out.results.title = "Wedge runs against the similarity solution and the supplied curves";
-  out.results.code_version = code_version();
+void compare_wedge_runs(const std::vector<std::string>& run_files,
+                        const std::vector<std::string>& curve_files, RunComparison& out) {
+  const std::vector<ReferenceCurve> curves = read_curves(curve_files);
+  const std::vector<std::vector<InputRun>> ladders = ladders_of(run_files);
   CaseBook book;
   std::vector<CaseResult> cases;
   std::vector<std::string> run_notes;
@@ -389,14 +392,10 @@ WedgeComparison compare_wedge_runs(const WedgeComparisonOptions& opt) {
   add_case_figures(out.results, cases, {});
   add_tables(out.results, cases);
   add_sweep_figures(out.results, cases, 0);
-  compare_curves(curves, opt.curves, cases, out);
-
   std::vector<std::string> notes = comparison_notes(cases, book.refs);
   notes.insert(notes.end(), run_notes.begin(), run_notes.end());
-  notes.insert(notes.end(), out.results.notes.begin(), out.results.notes.end());
-  out.results.notes = std::move(notes);
-  out.results.wall_seconds = clock.seconds();
-  return out;
+  out.results.notes.insert(out.results.notes.end(), notes.begin(), notes.end());
+  compare_curves(curves, curve_files, cases, out);
 }
 
-}  // namespace slamsph::verification
+}  // namespace slamsph::verification::compare
