@@ -25,12 +25,13 @@ wait_for_checkpoint() {
   done
   fail "no checkpoint in $1"
 }
-# h5diff exits 0 on datasets of different lengths ("not comparable", HDF5 1.10): that is a
-# difference too, a restart that wrote more or fewer rows.
+# scripts/compare_series.sh also fails on datasets of different lengths (a restart that wrote
+# more or fewer rows), which h5diff alone lets pass.
+compare_group="$(cd "$(dirname "$0")/../.." && pwd)/scripts/compare_series.sh"
 same_group() {
   local out
-  out=$(h5diff -c "$1" "$2" "$3" "$3" 2>&1) || fail "$4: $3 differs from the uninterrupted run"
-  ! grep -qi "not comparable" <<<"$out" || fail "$4: $3 differs in length from the uninterrupted run"
+  out=$(bash "$compare_group" "$1" "$2" "$3" 2>&1) ||
+    fail "$4: $3 differs from the uninterrupted run: $(tail -3 <<<"$out")"
 }
 same() {  # the reference and the restarted file: every series column and every snapshot
   same_group "$1" "$2" /series "$3"
