@@ -249,7 +249,8 @@ int similarity_command(double deadrise, const std::string& out_dir, bool fine) {
   }
 }
 
-// slamsph compare RUN.h5 ... [--curve CSV ...] [--settle S] [--out DIR] [--name NAME]: wedge runs
+// slamsph compare RUN.h5 ... [--curve CSV ...] [--series COLUMN=CSV ...] [--settle S] [--out DIR]
+// [--name NAME]: wedge runs
 // measured against the similarity solution of their deadrise and the supplied curves, still tanks
 // against hydrostatics, as a report.
 int compare_command(const slamsph::verification::CompareOptions& options,
@@ -332,6 +333,10 @@ int main(int argc, char** argv) {
   compare->add_option("--curve", compare_options.curves,
                       "A Cp(zeta) curve to compare with (reference-curve CSV: '#' provenance "
                       "lines, a header, zeta,Cp rows); may be given more than once");
+  compare->add_option("--series", compare_options.series,
+                      "COLUMN=CURVE.csv: a /series column of every run (body_vy, body_force_y, "
+                      "probe_<name>, ...) against a curve of t [s] (the run file's time) and the "
+                      "column's SI unit; may be given more than once");
   compare->add_option("--settle", compare_options.settle_time,
                       "Still tanks: start of the averaging window [s] (default: the hydrostatic "
                       "suite's settling time, 0.5 s)")

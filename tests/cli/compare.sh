@@ -4,8 +4,9 @@
 # that is the in-house similarity solution itself (written by `slamsph similarity`) gives the same
 # relative L2 as the similarity reference, the same points through the same interpolation over
 # the same window. A small still tank's probe excess equals the time mean of (p - rho0 g d) /
-# (rho0 g H) taken here from the run file's rows by h5dump and awk. Bad input exits 2 with one
-# line naming the file and writes nothing.
+# (rho0 g H) taken here from the run file's rows by h5dump and awk. A series column against itself
+# is at zero error, against 1.1 times itself at 0.1/1.1. Bad input exits 2 with one line naming the
+# file and writes nothing.
 # usage: compare.sh SLAMSPH CASE_DIR
 set -u
 cli=$1; cases=$2
@@ -57,6 +58,23 @@ expect_error "cannot open the file" "$cases/wedge_45deg_2mps.toml"
 expect_error "runs of one case at one spacing" "$run" "$run"
 printf '# a curve with a bad row\nzeta,Cp\n0.1,2\n0.2,abc\n' >"$out/bad.csv"
 expect_error "bad.csv:4: malformed number 'abc'" "$run" --curve "$out/bad.csv"
+# A /series column against a supplied time history: the run's own body force (written here at full
+# precision) gives norms of exactly 0, and 1.1 times it gives rel L1 = L2 = Linf = 0.1/1.1.
+column() { h5dump -m '%.17g' -d "/series/$2" -y -w 0 "$1" | sed -n '/DATA {/,/}/p' | sed '1d;$d' |
+  tr -d ' \n' | tr ',' '\n'; }
+{ echo "# the run's own vertical force"; echo "t,F"; paste -d, <(column "$run" time) <(column "$run" body_force_y); } >"$out/own.csv"
+{ echo "# 1.1 times it"; echo "t,F"; paste -d' ' <(column "$run" time) <(column "$run" body_force_y) |
+  awk '{ printf "%.17g,%.17g\n", $1, 1.1 * $2 }'; } >"$out/scaled.csv"
+"$cli" compare "$run" --series body_force_y="$out/own.csv" --series body_force_y="$out/scaled.csv" \
+  --out "$out/scmp" >"$out/series.txt" 2>&1 || fail "compare --series failed"
+grep -qF 'body_force_y against own.csv: rel L1 0, L2 0, Linf 0 over' "$out/series.txt" ||
+  fail "the run's own series is not at zero error"
+grep -qF 'body_force_y against scaled.csv: rel L1 0.0909, L2 0.0909, Linf 0.0909 over' "$out/series.txt" ||
+  fail "1.1 times the series is not at 0.1/1.1"
+[ -s "$out/scmp/compare_series_1.png" ] || fail "no series figure"
+expect_error "no /series column 'body_ax'" "$run" --series body_ax="$out/own.csv"
+expect_error "expected COLUMN=CURVE.csv" "$run" --series "$out/own.csv"
+
 # The still tank: compare's time mean against the one computed here from the same rows.
 "$cli" run "$cases/tank_small_probe.toml" --out "$out/runs" --threads 1 --quiet >"$out/tank.txt" 2>&1 ||
   fail "the tank run failed"
@@ -65,9 +83,8 @@ tank="$out/runs/tank_small_probe.h5"
 tline=$(grep -F 'tank_small_probe.h5 (thesis): probe depth_200mm (depth 0.2 m): time-mean excess' \
   "$out/tcompare.txt") || fail "no tank line"
 mean_cli=$(sed -n 's/.*time-mean excess \([-+0-9.]*\) %.*/\1/p' <<<"$tline")
-column() { h5dump -d "/series/$1" -y -w 0 "$tank" | sed -n '/DATA {/,/}/p' | sed '1d;$d' | tr -d ' \n' | tr ',' '\n'; }
 # rho0 = 1000 kg/m^3, g = 9.81 m/s^2 (the case's defaults), H = 0.3 m, probe y = 0.1 m: d = 0.2 m.
-mean_here=$(paste <(column time) <(column probe_depth_200mm) |
+mean_here=$(paste <(column "$tank" time) <(column "$tank" probe_depth_200mm) |
   awk '$1 >= 0.1 - 1e-12 { s += ($2 - 1000 * 9.81 * 0.2) / (1000 * 9.81 * 0.3); n++ }
        END { if (n) printf "%+.2f", 100 * s / n }')
 [ -n "$mean_cli" ] && [ "$mean_cli" = "$mean_here" ] ||

@@ -39,6 +39,7 @@ RunComparison compare_runs(const CompareOptions& opt) {
     }
     (scene.wedge ? wedges : tanks).push_back(path);
   }
+  const std::vector<compare::SeriesCurve> series = compare::parse_series_curves(opt.series);
   if (!opt.curves.empty() && wedges.empty())
     throw std::invalid_argument(
         "compare: --curve compares wedge runs' Cp(zeta), and no run file given is a wedge run");
@@ -54,7 +55,8 @@ RunComparison compare_runs(const CompareOptions& opt) {
   if (!tanks.empty())
     compare::compare_tank_runs(
         tanks, opt.settle_time >= 0.0 ? opt.settle_time : hydrostatic_default_plan().settle_time,
-        out);
+        series.empty(), out);
+  if (!series.empty()) compare::compare_series(opt.run_files, series, out);
   out.results.notes.push_back(
       "Measured, not judged: no metric file holds tolerances for these runs. The suites that "
       "judge (verification/cases/) use these same measurements with their reasons.");

@@ -85,7 +85,8 @@ TankRun measure_tank(const std::string& path, double settle) {
 
 }  // namespace
 
-void compare_tank_runs(const std::vector<std::string>& run_files, double settle, RunComparison& out) {
+void compare_tank_runs(const std::vector<std::string>& run_files, double settle, bool required,
+                       RunComparison& out) {
   Table t;
   t.title = "Still tanks: probe pressure against rho0 g d, in % of rho0 g H, over t in [settle, end]";
   t.header = {"run",  "preset", "probe (depth)", "window [s]", "rows", "time-mean excess",
@@ -95,8 +96,10 @@ void compare_tank_runs(const std::vector<std::string>& run_files, double settle,
     TankRun r;
     try {
       r = measure_tank(path, settle);
-    } catch (const std::invalid_argument&) {
-      throw;
+    } catch (const std::invalid_argument& e) {
+      if (required) throw;
+      out.results.notes.push_back(std::string("Not compared with hydrostatics: ") + e.what() + ".");
+      continue;
     } catch (const std::exception& e) {
       throw std::invalid_argument(fmt::format("compare: {}: {}", file_name(path), e.what()));
     }
@@ -117,6 +120,7 @@ void compare_tank_runs(const std::vector<std::string>& run_files, double settle,
           "{}: the run file says \"{}\" at t = {} s; it is measured on the rows it holds.", r.file,
           r.status, g3(r.end)));
   }
+  if (t.rows.empty()) return;
   out.results.tables.push_back(t);
   out.results.notes.push_back(fmt::format(
       "Still tanks: each probe's pressure as the run file's series records it (the probe's Shepard "
