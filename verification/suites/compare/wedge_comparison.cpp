@@ -283,6 +283,8 @@ RunMeasure measured(const CaseResult& cr, const InputRun& in, std::vector<std::s
   m.run = recorded_run(in.path);
   // A run that stopped after T (a diagnosis, an interruption) is measured on what it holds.
   m.run.completed = true;
+  // Made elsewhere and read as it is: the runs table then names the code version that made it.
+  m.run.reused = true;
   if (in.status != "completed")
     notes.push_back(fmt::format(
         "{}: the run file says \"{}\" at t = {} s after first contact, past T = {} s: it is "
