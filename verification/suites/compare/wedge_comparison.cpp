@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -91,8 +92,34 @@ std::string case_key(const InputRun& r) {
                      s.wedge->motion.velocity, s.wedge->geometry.breadth, r.phys.c0, r.phys.H,
                      r.phys.tank_width, r.phys.reading);
 }
+// The [scheme] lines of a scene's resolved options.
+std::vector<std::string> scheme_lines(const Scene& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s.resolved_options());
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line.front() == '[') inside = line == "[scheme]";
+    else if (inside && !line.empty()) out.push_back(line);
+  }
+  return out;
+}
+
+// What a run's scheme sets beyond its preset ("riemann_limiter = 1e9"), in resolved-options order.
+std::vector<std::string> scheme_changes(const Scene& s) {
+  Scene base = s;
+  base.scheme = scheme_preset(s.scheme.preset);
+  const std::vector<std::string> mine = scheme_lines(s), theirs = scheme_lines(base);
+  std::vector<std::string> out;
+  for (const std::string& line : mine)
+    if (std::find(theirs.begin(), theirs.end(), line) == theirs.end()) out.push_back(line);
+  return out;
+}
+
+// One ladder: one case under one scheme (a preset and whatever the run set beyond it).
 std::string ladder_key(const InputRun& r) {
-  return case_key(r) + "|" + to_string(r.scene.scheme.preset);
+  std::string key = case_key(r) + "|" + to_string(r.scene.scheme.preset);
+  for (const std::string& line : scheme_changes(r.scene)) key += "|" + line;
+  return key;
 }
 
 std::string case_name(double deadrise_deg) {
@@ -245,7 +272,7 @@ struct CaseBook {
   std::deque<SchemePreset> presets;
   std::map<std::string, const ZhaoFaltinsenCase*> case_of;  // by case_key
   std::map<std::string, const SchemePreset*> preset_of;     // by name
-  std::map<std::string, int> names;
+  std::map<std::string, int> names, scheme_names;
   std::map<const ZhaoFaltinsenCase*, CaseResult> referenced;
   ReferenceNotes refs;
   Plan plan;  // no digitised curve is looked up: the supplied curves are compared instead
@@ -259,9 +286,16 @@ struct CaseBook {
       cases.push_back({name, s.wedge->geometry.deadrise_deg, "", "", std::nullopt});
       c = &cases.back();
     }
-    const SchemePreset*& preset = preset_of[to_string(s.scheme.preset)];
+    // A scheme that departs from its preset gets a name of its own ("riemann_2") and a note.
+    const std::vector<std::string> changes = scheme_changes(s);
+    std::string key = to_string(s.scheme.preset);
+    for (const std::string& line : changes) key += "; " + line;
+    const SchemePreset*& preset = preset_of[key];
     if (!preset) {
-      presets.push_back({to_string(s.scheme.preset), {}});
+      std::string name = to_string(s.scheme.preset);
+      if (const int k = scheme_names[name]++; k > 0 || !changes.empty())
+        name += "_" + std::to_string(k + 1);
+      presets.push_back({name, changes});
       preset = &presets.back();
     }
     auto ref = referenced.find(c);
@@ -348,6 +382,16 @@ std::vector<std::string> comparison_notes(const std::vector<CaseResult>& cases,
       "their files' comment lines say.");
   notes.insert(notes.end(), refs.provenance.begin(), refs.provenance.end());
   for (const std::string& n : odd_run_notes(cases)) notes.push_back(n);
+  for (const CaseResult& cr : cases)
+    if (cr.preset && !cr.preset->overrides.empty()) {
+      std::string set;
+      for (const std::string& line : cr.preset->overrides) set += (set.empty() ? "" : ", ") + line;
+      // The name is the preset's with "_<k>" appended.
+      const std::string base = cr.preset->name.substr(0, cr.preset->name.rfind('_'));
+      notes.push_back(fmt::format(
+          "Scheme {}: the {} preset with {} (from its run files' resolved options).",
+          cr.preset->name, base, set));
+    }
   for (const CaseResult& cr : cases) {
     // Above about 40 deg the similarity pressure is largest at the keel and has no spray-root
     // peak: the pooled Cp_max then sets the largest bin anywhere against the keel's value.
