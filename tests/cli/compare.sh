@@ -50,6 +50,12 @@ expect_error() {
 "$cli" run "$cases/wedge_45deg_2mps.toml" --set run.end_time=0.02 --set scene.name='"short"' \
   --out "$out/runs" --threads 1 --quiet >"$out/short.txt" 2>&1 || fail "the short run failed"
 expect_error "ends at T = B tan(beta) / (pi V) = 0.04775 s" "$out/runs/short.h5"
+# A case file writes end_time to a few digits: 0.047745 s is 3e-5 T short of T = 0.0477465 s,
+# within the suite's slack (kWindowEndSlack, 1e-4 T), and is compared.
+"$cli" run "$cases/wedge_45deg_2mps.toml" --set run.end_time=0.047745 --set scene.name='"near_t"' \
+  --out "$out/runs" --threads 1 --quiet >"$out/near.txt" 2>&1 || fail "the near-T run failed"
+"$cli" compare "$out/runs/near_t.h5" --out "$out/near" >"$out/near_compare.txt" 2>&1 ||
+  fail "a run ending within 1e-4 T of T was refused: $(cat "$out/near_compare.txt")"
 "$cli" run "$cases/wedge_45deg_2mps.toml" --set run.end_time=0.002 --set scene.name='"fall"' \
   --set motion.kind='"free_fall"' --out "$out/runs" --threads 1 --quiet >"$out/fall.txt" 2>&1 ||
   fail "the free-fall run failed"

@@ -73,7 +73,7 @@ InputRun read_input_run(const std::string& path) {
       read_wedge_sensor_data(path, in.phys.beta, in.phys.V, in.phys.rho0);
   in.reached = d.time.empty() ? 0.0 : d.time.back();
   // Every number is a mean over t in [0.5, 1] T; a run that stops short of T has not sampled it.
-  if (in.reached < kPoolEnd * in.phys.T * (1.0 - 1e-9))
+  if (in.reached < kPoolEnd * in.phys.T * (1.0 - kWindowEndSlack))
     throw std::invalid_argument(fmt::format(
         "compare: {}: the run reaches t = {} s after first contact ({}); its similarity window "
         "ends at T = B tan(beta) / (pi V) = {} s, over whose second half every number is pooled: "

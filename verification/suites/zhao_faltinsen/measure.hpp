@@ -16,6 +16,9 @@ namespace slamsph::verification::zhao_faltinsen {
 
 inline constexpr double kCollapseTimes[] = {0.5, 0.7, 0.9};  // fractions of T
 inline constexpr double kSpikeEnd = 0.1;  // first-contact spike window, fraction of T
+// A run may end this fraction of T before T and still count as reaching it: a case file writes
+// run.end_time to four or five significant digits (20 deg: 0.08318 s against T = 0.083184 s).
+inline constexpr double kWindowEndSlack = 1e-4;
 // The compared window ends where the reference, past its peak, falls below 10 % of the peak.
 inline constexpr double kJetFraction = 0.1;
 

@@ -145,7 +145,7 @@ Scene planned_scene(const Plan& plan, const ZhaoFaltinsenCase& c, const SchemePr
   ov.insert(ov.end(), overrides.begin(), overrides.end());
   Scene scene = load_scene((plan.cases_dir / c.case_file).string(), ov);
   const double T = case_physics(scene).T;
-  if (scene.run.end_time < T * (1.0 - 1e-4))
+  if (scene.run.end_time < T * (1.0 - kWindowEndSlack))
     throw std::runtime_error(
         fmt::format("{}: run.end_time {} s ends before the similarity window T = {} s", c.case_file,
                     scene.run.end_time, T));
