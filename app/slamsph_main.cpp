@@ -11,6 +11,7 @@
 #include <csignal>
 #include <algorithm>
 #include <functional>
+#include <stdexcept>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -205,9 +206,23 @@ int report_command(std::vector<std::string> suites, const std::string& results_d
 
 // slamsph similarity --deadrise B [--out DIR]: the self-similar wedge-entry solution, Cp(zeta) on
 // the face as a reference-curve CSV and a figure (gnuplot, through the report writer).
+// A command's errors as the CLI reports them: bad input (std::invalid_argument) exits 2, anything
+// else 1, each with one line on stderr.
+int with_command_errors(const std::function<int()>& command) {
+  try {
+    return command();
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "slamsph: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "slamsph: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
 int similarity_command(double deadrise, const std::string& out_dir, bool fine) {
   namespace v = slamsph::verification;
-  try {
+  return with_command_errors([&] {
     // Below 30 deg a continuation in deadrise from 30 deg (seconds to minutes on the coarse grid).
     const v::SimilaritySolution s = v::solve_similarity(
         deadrise, fine ? v::similarity_reference_resolution() : v::similarity_coarse_resolution());
@@ -240,23 +255,16 @@ int similarity_command(double deadrise, const std::string& out_dir, bool fine) {
               << "similarity: " << csv.string() << ", "
               << (std::filesystem::path(out_dir) / (stem + "_cp.png")).string() << "\n";
     return 0;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "slamsph: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "slamsph: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 // slamsph compare RUN.h5 ... [--curve CSV ...] [--series COLUMN=CSV ...] [--settle S] [--out DIR]
-// [--name NAME]: wedge runs
-// measured against the similarity solution of their deadrise and the supplied curves, still tanks
-// against hydrostatics, as a report.
+// [--name NAME]: wedge runs measured against the similarity solution of their deadrise and the
+// supplied curves, still tanks against hydrostatics, any series against a supplied history.
 int compare_command(const slamsph::verification::CompareOptions& options,
                     const std::string& out_dir) {
   namespace v = slamsph::verification;
-  try {
+  return with_command_errors([&] {
     const v::RunComparison c = v::compare_runs(options);
     v::write_suite_results(c.results, out_dir);
     v::write_report(c.results, out_dir);
@@ -264,13 +272,7 @@ int compare_command(const slamsph::verification::CompareOptions& options,
     std::cout << "compare: " << (std::filesystem::path(out_dir) / (options.name + ".md")).string()
               << "\n";
     return 0;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "slamsph: error: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "slamsph: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 #endif
 

@@ -258,4 +258,10 @@ CurvePeak find_peak(const ReferenceCurve& curve) {
   return peak;
 }
 
+std::string provenance_line(const ReferenceCurve& curve) {
+  std::string out;
+  for (const std::string& line : curve.provenance) out += (out.empty() ? "" : " / ") + line;
+  return out;
+}
+
 }  // namespace slamsph::verification

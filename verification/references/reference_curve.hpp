@@ -71,6 +71,9 @@ ReferenceCurve curve_from_table(const ReferenceTable& table, const std::string& 
 void write_reference_curve(const ReferenceCurve& curve, std::ostream& out);
 void write_reference_curve(const ReferenceCurve& curve, const std::filesystem::path& path);
 
+// The provenance lines joined by " / " (empty when there are none), for a note or a caption.
+std::string provenance_line(const ReferenceCurve& curve);
+
 // Stable sort of the points by abscissa (equal abscissae keep their relative order).
 void sort_by_abscissa(ReferenceCurve& curve);
 bool is_sorted_by_abscissa(const ReferenceCurve& curve);

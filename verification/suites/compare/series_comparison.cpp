@@ -124,8 +124,7 @@ void compare_series(const std::vector<std::string>& run_files,
     }
     f.series.push_back({label, curve.x, curve.y, "lines"});
     out.results.figures.push_back(f);
-    std::string prov;
-    for (const std::string& line : curve.provenance) prov += (prov.empty() ? "" : " / ") + line;
+    const std::string prov = provenance_line(curve);
     out.results.notes.push_back(fmt::format("Supplied series curve `{}` (for {}): {}.", label,
                                             spec.column, prov.empty() ? "no provenance lines" : prov));
   }

@@ -45,53 +45,9 @@ struct InputRun {
   CasePhysics phys;
   double reached = 0.0;  // the last recorded time after first contact [s]
   std::string status;
+  std::vector<std::string> scheme_changes;  // what the scheme sets beyond its preset
 };
 
-InputRun read_input_run(const std::string& path) {
-  InputRun in;
-  in.path = path;
-  try {
-    const RunRecord record(path);
-    in.status = record.status();
-    in.scene = record.scene();
-  } catch (const std::exception& e) {
-    throw std::invalid_argument(fmt::format("compare: {}", e.what()));
-  }
-  const std::string name = file_name(path);
-  if (in.scene.wedge->motion.kind != MotionKind::ConstantVelocity)
-    throw std::invalid_argument(fmt::format(
-        "compare: {}: motion.kind = \"{}\"; the similarity solution it is compared with is that of "
-        "entry at constant velocity (motion.kind = \"constant_velocity\")",
-        name,
-        in.scene.wedge->motion.kind == MotionKind::FreeFall ? "free_fall" : "constant_acceleration"));
-  if (!(in.scene.wedge->motion.velocity > 0.0))
-    throw std::invalid_argument(
-        fmt::format("compare: {}: entry speed {} m/s; the similarity variables need V > 0", name,
-                    in.scene.wedge->motion.velocity));
-  in.phys = case_physics(in.scene);
-  const WedgeSensorData d =
-      read_wedge_sensor_data(path, in.phys.beta, in.phys.V, in.phys.rho0);
-  in.reached = d.time.empty() ? 0.0 : d.time.back();
-  // Every number is a mean over t in [0.5, 1] T; a run that stops short of T has not sampled it.
-  if (in.reached < kPoolEnd * in.phys.T * (1.0 - kWindowEndSlack))
-    throw std::invalid_argument(fmt::format(
-        "compare: {}: the run reaches t = {} s after first contact ({}); its similarity window "
-        "ends at T = B tan(beta) / (pi V) = {} s, over whose second half every number is pooled: "
-        "run it to run.end_time >= {} s",
-        name, g4(in.reached), in.status, g4(in.phys.T),
-        g4(in.phys.T + std::max(0.0, in.scene.wedge->geometry.drop_height) /
-                           in.scene.wedge->motion.velocity)));
-  return in;
-}
-
-// One case: the same wedge, entry, tank, fluid and sensor reading; its presets are compared side
-// by side, and the runs of one preset at different spacings form its ladder.
-std::string case_key(const InputRun& r) {
-  const Scene& s = r.scene;
-  return fmt::format("{}|{}|{}|{}|{}|{}|{}", s.wedge->geometry.deadrise_deg,
-                     s.wedge->motion.velocity, s.wedge->geometry.breadth, r.phys.c0, r.phys.H,
-                     r.phys.tank_width, r.phys.reading);
-}
 // The [scheme] lines of a scene's resolved options.
 std::vector<std::string> scheme_lines(const Scene& s) {
   std::vector<std::string> out;
@@ -115,10 +71,54 @@ std::vector<std::string> scheme_changes(const Scene& s) {
   return out;
 }
 
+InputRun read_input_run(const std::string& path) {
+  InputRun in;
+  in.path = path;
+  try {
+    const RunRecord record(path);
+    in.status = record.status();
+    in.scene = record.scene();
+    // The series' time runs from the keel's first contact, as the pooling window does.
+    const std::vector<double> t = record.series("time");
+    in.reached = t.empty() ? 0.0 : t.back();
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(fmt::format("compare: {}", e.what()));
+  }
+  const std::string name = file_name(path);
+  if (in.scene.wedge->motion.kind != MotionKind::ConstantVelocity)
+    throw std::invalid_argument(fmt::format(
+        "compare: {}: motion.kind = \"{}\"; the similarity solution it is compared with is that of "
+        "entry at constant velocity (motion.kind = \"constant_velocity\")",
+        name,
+        in.scene.wedge->motion.kind == MotionKind::FreeFall ? "free_fall" : "constant_acceleration"));
+  if (!(in.scene.wedge->motion.velocity > 0.0))
+    throw std::invalid_argument(
+        fmt::format("compare: {}: entry speed {} m/s; the similarity variables need V > 0", name,
+                    in.scene.wedge->motion.velocity));
+  in.phys = case_physics(in.scene);
+  // Every number is a mean over t in [0.5, 1] T; a run that stops short of T has not sampled it.
+  if (in.reached < kPoolEnd * in.phys.T * (1.0 - kWindowEndSlack))
+    throw std::invalid_argument(fmt::format(
+        "compare: {}: the run reaches t = {} s after first contact ({}); its similarity window "
+        "ends at T = B tan(beta) / (pi V) = {} s, over whose second half every number is pooled: "
+        "run it to run.end_time >= {} s (after first contact, as the series' time)",
+        name, g4(in.reached), in.status, g4(in.phys.T), g4(in.phys.T)));
+  in.scheme_changes = scheme_changes(in.scene);
+  return in;
+}
+
+// One case: the same wedge, entry, tank, fluid and sensor reading; its presets are compared side
+// by side, and the runs of one preset at different spacings form its ladder.
+std::string case_key(const InputRun& r) {
+  const Scene& s = r.scene;
+  return fmt::format("{}|{}|{}|{}|{}|{}|{}", s.wedge->geometry.deadrise_deg,
+                     s.wedge->motion.velocity, s.wedge->geometry.breadth, r.phys.c0, r.phys.H,
+                     r.phys.tank_width, r.phys.reading);
+}
 // One ladder: one case under one scheme (a preset and whatever the run set beyond it).
 std::string ladder_key(const InputRun& r) {
   std::string key = case_key(r) + "|" + to_string(r.scene.scheme.preset);
-  for (const std::string& line : scheme_changes(r.scene)) key += "|" + line;
+  for (const std::string& line : r.scheme_changes) key += "|" + line;
   return key;
 }
 
@@ -275,6 +275,7 @@ struct CaseBook {
   std::map<std::string, int> names, scheme_names;
   std::map<const ZhaoFaltinsenCase*, CaseResult> referenced;
   ReferenceNotes refs;
+  std::vector<std::string> scheme_notes;  // one per scheme that departs from its preset
   Plan plan;  // no digitised curve is looked up: the supplied curves are compared instead
 
   CaseResult start(const InputRun& first) {
@@ -287,16 +288,24 @@ struct CaseBook {
       c = &cases.back();
     }
     // A scheme that departs from its preset gets a name of its own ("riemann_2") and a note.
-    const std::vector<std::string> changes = scheme_changes(s);
-    std::string key = to_string(s.scheme.preset);
+    const std::vector<std::string>& changes = first.scheme_changes;
+    const std::string base = to_string(s.scheme.preset);
+    std::string key = base;
     for (const std::string& line : changes) key += "; " + line;
     const SchemePreset*& preset = preset_of[key];
     if (!preset) {
-      std::string name = to_string(s.scheme.preset);
+      std::string name = base;
       if (const int k = scheme_names[name]++; k > 0 || !changes.empty())
         name += "_" + std::to_string(k + 1);
       presets.push_back({name, changes});
       preset = &presets.back();
+      if (!changes.empty()) {
+        std::string set;
+        for (const std::string& line : changes) set += (set.empty() ? "" : ", ") + line;
+        scheme_notes.push_back(fmt::format(
+            "Scheme {}: the {} preset with {} (from its run files' resolved options).", name,
+            base, set));
+      }
     }
     auto ref = referenced.find(c);
     if (ref == referenced.end())
@@ -341,8 +350,7 @@ void compare_curves(const std::vector<ReferenceCurve>& curves,
   for (std::size_t k = 0; k < curves.size(); ++k) {
     const ReferenceCurve& c = curves[k];
     const std::string label = file_name(paths[k]);
-    std::string prov;
-    for (const std::string& line : c.provenance) prov += (prov.empty() ? "" : " / ") + line;
+    const std::string prov = provenance_line(c);
     out.results.notes.push_back(fmt::format("Supplied curve `{}`: {}.", label,
                                             prov.empty() ? "no provenance lines" : prov));
     const ProfilePeak cp = curve_peak(c);
@@ -366,7 +374,8 @@ void compare_curves(const std::vector<ReferenceCurve>& curves,
 }
 
 std::vector<std::string> comparison_notes(const std::vector<CaseResult>& cases,
-                                          const ReferenceNotes& refs) {
+                                          const CaseBook& book) {
+  const ReferenceNotes& refs = book.refs;
   std::vector<std::string> notes;
   for (std::size_t i = 0; i < cases.size(); ++i)
     if (std::none_of(cases.begin(), cases.begin() + static_cast<std::ptrdiff_t>(i),
@@ -382,16 +391,7 @@ std::vector<std::string> comparison_notes(const std::vector<CaseResult>& cases,
       "their files' comment lines say.");
   notes.insert(notes.end(), refs.provenance.begin(), refs.provenance.end());
   for (const std::string& n : odd_run_notes(cases)) notes.push_back(n);
-  for (const CaseResult& cr : cases)
-    if (cr.preset && !cr.preset->overrides.empty()) {
-      std::string set;
-      for (const std::string& line : cr.preset->overrides) set += (set.empty() ? "" : ", ") + line;
-      // The name is the preset's with "_<k>" appended.
-      const std::string base = cr.preset->name.substr(0, cr.preset->name.rfind('_'));
-      notes.push_back(fmt::format(
-          "Scheme {}: the {} preset with {} (from its run files' resolved options).",
-          cr.preset->name, base, set));
-    }
+  notes.insert(notes.end(), book.scheme_notes.begin(), book.scheme_notes.end());
   for (const CaseResult& cr : cases) {
     // Above about 40 deg the similarity pressure is largest at the keel and has no spray-root
     // peak: the pooled Cp_max then sets the largest bin anywhere against the keel's value.
@@ -438,7 +438,7 @@ void compare_wedge_runs(const std::vector<std::string>& run_files,
   add_case_figures(out.results, cases, {});
   add_tables(out.results, cases);
   add_sweep_figures(out.results, cases, 0);
-  std::vector<std::string> notes = comparison_notes(cases, book.refs);
+  std::vector<std::string> notes = comparison_notes(cases, book);
   notes.insert(notes.end(), run_notes.begin(), run_notes.end());
   out.results.notes.insert(out.results.notes.end(), notes.begin(), notes.end());
   compare_curves(curves, curve_files, cases, out);

@@ -54,11 +54,9 @@ void digitised_curve(const ZhaoFaltinsenCase& c, const Plan& plan, SimilarityCro
     return;
   }
   x.digitised = read_reference_curve(*path);
-  std::string prov;
-  for (const std::string& line : x.digitised->provenance)
-    prov += (prov.empty() ? "" : " / ") + line;
   notes.provenance.push_back(fmt::format("Digitised curve for {} deg (cross-check): `{}` ({}).",
-                                         c.deadrise_deg, path->name(), prov));
+                                         c.deadrise_deg, path->name(),
+                                         provenance_line(*x.digitised)));
 }
 
 // The in-house solution as the case's judged reference.
