@@ -228,6 +228,33 @@ BOOST_AUTO_TEST_CASE(bin_spread_is_the_standard_error_of_the_sub_window_means) {
   BOOST_CHECK_THROW(bin_spread_over_time(c, 0.41, 1.0, 0.0, 10), std::invalid_argument);
 }
 
+BOOST_AUTO_TEST_CASE(pooled_peak_needs_readings_in_enough_sub_windows) {
+  // Three bins over t in [0, 1] (ten sub-windows of 0.1): [0.4, 0.425) at Cp 6 in every
+  // sub-window, [0.3, 0.325) at Cp 5 in every one, and [0.5, 0.525) at Cp 9, seen in the first
+  // sub-window only (a transient the sensors pass through). The largest bin, 9, has no standard
+  // error and is not the peak; 6 is. With the transient seen in three sub-windows (the fewest
+  // kMinPeakWindows allows) it is the peak.
+  std::vector<CpSample> s;
+  for (int w = 0; w < 10; ++w)
+    for (int j = 0; j < 3; ++j) {
+      s.push_back({0.1 * w + 0.02 + 0.03 * j, 0.41, 6.0, 0.5, 0});
+      s.push_back({0.1 * w + 0.02 + 0.03 * j, 0.31, 5.0, 0.5, 0});
+    }
+  for (int j = 0; j < 3; ++j) s.push_back({0.02 + 0.03 * j, 0.51, 9.0, 0.5, 0});
+  const CpProfile p = bin_by_zeta(s, -1.0, 2.0);
+  BOOST_TEST_REQUIRE(p.zeta.size() == 3u);
+  BOOST_TEST(profile_peak(p).cp == 9.0);
+  const ProfilePeak pk = pooled_peak(p, s, 0.0, 1.0);
+  BOOST_TEST(pk.cp == 6.0);
+  BOOST_TEST(pk.zeta == 0.41, tt::tolerance(1e-12));
+  for (int w = 1; w < kMinPeakWindows; ++w) s.push_back({0.1 * w + 0.05, 0.51, 9.0, 0.5, 0});
+  const CpProfile q = bin_by_zeta(s, -1.0, 2.0);
+  BOOST_TEST(pooled_peak(q, s, 0.0, 1.0).cp == 9.0);
+  // Below zeta_hi only, and nothing qualifies: an error, not a peak.
+  BOOST_TEST(pooled_peak(q, s, 0.0, 1.0, kSpreadWindows, kMinPeakWindows, 0.35).cp == 5.0);
+  BOOST_CHECK_THROW(pooled_peak(q, s, 0.0, 1.0, kSpreadWindows, 11), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(band_mean_is_the_mean_of_the_interpolant) {
   // A linear profile: the band mean is the value at the band's middle, wherever the points lie.
   CpProfile p;

@@ -402,14 +402,19 @@ std::vector<std::string> comparison_notes(const std::vector<CaseResult>& cases,
           "The force coefficients, the band means and the norms of Cp(zeta) are the comparison "
           "here.",
           cr.label(), cr.c->deadrise_deg, g4(*cr.ref_cp), g3(*cr.ref_zeta)));
-    for (const RunMeasure& m : cr.runs)
-      if (m.peak_spread.count < 2)
+    for (const RunMeasure& m : cr.runs) {
+      // The suite's peak rule passes over bins seen in fewer than kMinPeakWindows sub-windows.
+      const ProfilePeak& largest = m.largest_bin;
+      if (largest.cp > m.peak.cp)
         notes.push_back(fmt::format(
-            "{} dx = {}: the peak bin (Cp {} at zeta {}) holds readings from {} of the {} "
-            "sub-windows of 0.05 T: a passing transient rather than a pooled peak, and its "
-            "standard error is not defined.",
-            cr.label(), m.label, g4(m.peak.cp), g3(m.peak.zeta), m.peak_spread.count,
-            kSpreadWindows));
+            "{} dx = {}: the largest pooled bin at zeta <= {} (Cp {} at zeta {}) holds readings "
+            "from {} of the {} sub-windows of 0.05 T, a passing transient rather than a part of "
+            "the self-similar profile; the peak is the largest bin with readings in at least {} "
+            "(Cp {} at zeta {}).",
+            cr.label(), m.label, kPeakZetaMax, g4(largest.cp), g3(largest.zeta),
+            m.largest_bin_windows,
+            kSpreadWindows, kMinPeakWindows, g4(m.peak.cp), g3(m.peak.zeta)));
+    }
   }
   // Cases of one deadrise share the similarity solution and its provenance line.
   std::vector<std::string> unique;

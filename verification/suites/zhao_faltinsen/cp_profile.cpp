@@ -241,6 +241,21 @@ ProfilePeak profile_peak(const CpProfile& profile, double zeta_hi) {
   return {profile.cp[best], profile.zeta[best]};
 }
 
+ProfilePeak pooled_peak(const CpProfile& pooled, const std::vector<CpSample>& samples, double t_lo,
+                        double t_hi, int windows, int min_windows, double zeta_hi) {
+  std::size_t best = pooled.cp.size();
+  for (std::size_t i = 0; i < pooled.cp.size(); ++i) {
+    if (!(pooled.zeta[i] <= zeta_hi) || (best < pooled.cp.size() && pooled.cp[i] <= pooled.cp[best]))
+      continue;
+    if (bin_spread_over_time(samples, pooled.zeta[i], t_lo, t_hi, windows).count >= min_windows)
+      best = i;
+  }
+  if (best == pooled.cp.size())
+    throw std::invalid_argument(
+        "pooled_peak: no bin at or below the zeta limit holds readings in enough sub-windows");
+  return {pooled.cp[best], pooled.zeta[best]};
+}
+
 double force_coefficient(const std::vector<double>& zeta, const std::vector<double>& cp,
                          double beta, double zeta_hi) {
   if (zeta.size() != cp.size())

@@ -19,6 +19,9 @@ inline constexpr double kPeakZetaMax = 0.6;
 // The lower face, where the contact weight is measured.
 inline constexpr double kContactZetaLo = -0.9, kContactZetaHi = 0.0;
 inline constexpr int kSpreadWindows = 10;   // sub-windows of 0.05 T over [0.5, 1] T
+// Sub-windows a bin must hold readings in to be the pooled peak: the fewest whose means give a
+// standard error with two degrees of freedom (README: "Peak").
+inline constexpr int kMinPeakWindows = 3;
 inline constexpr int kCollapsePoints = 64;  // zeta points the collapse is compared on
 
 // The face sensors of one wedge run, as time series.
@@ -100,6 +103,15 @@ struct ProfilePeak {
 // The largest point of a profile at or below zeta_hi (throws std::invalid_argument where there is
 // none).
 ProfilePeak profile_peak(const CpProfile& profile, double zeta_hi = 1e300);
+
+// The pooled peak: the largest bin of `pooled` (binned from `samples`) at or below zeta_hi whose
+// readings fall in at least min_windows of the `windows` sub-windows of [t_lo, t_hi], so that its
+// standard error is measured; a bin that the sensors pass through in one sub-window (a transient,
+// not a part of the self-similar profile) is not the peak. Throws std::invalid_argument where no
+// bin qualifies.
+ProfilePeak pooled_peak(const CpProfile& pooled, const std::vector<CpSample>& samples, double t_lo,
+                        double t_hi, int windows = kSpreadWindows,
+                        int min_windows = kMinPeakWindows, double zeta_hi = kPeakZetaMax);
 
 // The mean of a profile over [lo, hi]: the integral of its piecewise-linear interpolant (held at
 // its end values beyond its first and last points) divided by hi - lo. NaN for an empty profile

@@ -43,7 +43,10 @@ void measure_pooled(const CaseResult& cr, const WedgeSensorData& d, RunMeasure& 
   m.contact = mean_face_weight(d, kPoolStart * T, kPoolEnd * T, kContactZetaLo, kContactZetaHi);
   m.pooled = bin_by_zeta(s, -1.0, 2.0);
   if (m.pooled.cp.empty()) throw std::runtime_error(m.run.run_file + ": no usable sensor reading");
-  m.peak = profile_peak(m.pooled, kPeakZetaMax);
+  m.largest_bin = profile_peak(m.pooled, kPeakZetaMax);
+  m.largest_bin_windows =
+      bin_spread_over_time(s, m.largest_bin.zeta, kPoolStart * T, kPoolEnd * T, kSpreadWindows).count;
+  m.peak = pooled_peak(m.pooled, s, kPoolStart * T, kPoolEnd * T);
   m.peak_spread =
       bin_spread_over_time(s, m.peak.zeta, kPoolStart * T, kPoolEnd * T, kSpreadWindows);
   const double beta = cr.phys.beta;
@@ -97,12 +100,18 @@ void measure_other_reading(const CaseResult& cr, const WedgeSensorData& d, RunMe
   WedgeSensorData ds = d;
   ds.pressure = d.other;
   const double T = cr.phys.T;
-  m.pooled_other = bin_by_zeta(similarity_samples(ds, kPoolStart * T, kPoolEnd * T), -1.0, 2.0);
+  const std::vector<CpSample> s = similarity_samples(ds, kPoolStart * T, kPoolEnd * T);
+  m.pooled_other = bin_by_zeta(s, -1.0, 2.0);
   if (m.pooled_other->cp.empty()) {
     m.pooled_other.reset();
     return;
   }
-  m.peak_other = profile_peak(*m.pooled_other, kPeakZetaMax);
+  try {
+    m.peak_other = pooled_peak(*m.pooled_other, s, kPoolStart * T, kPoolEnd * T);
+  } catch (const std::invalid_argument&) {
+    // The other reading is shown, not judged: without a peak of its own it shows none.
+    m.peak_other = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  }
   if (cr.own_curve()) m.cmp_other = against_curve(cr, *m.pooled_other);
   m.mlm_lower_other = lower_face_against_mlm(*m.pooled_other, cr.phys.beta);
 }

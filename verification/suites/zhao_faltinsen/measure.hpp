@@ -53,6 +53,10 @@ struct RunMeasure {
   std::size_t pooled_samples = 0;
   ProfilePeak peak;
   BinSpread peak_spread;   // the peak bin over 0.05 T sub-windows (ringing)
+  // The largest bin at zeta <= kPeakZetaMax whatever its sub-windows, and how many it is seen in
+  // (the peak where that is at least kMinPeakWindows).
+  ProfilePeak largest_bin;
+  int largest_bin_windows = 0;
   double cf = 0.0;         // (1/tan b) int Cp dzeta of the pooled profile
   BinSpread cf_spread;     // the same over 0.05 T sub-windows
   double band[kBandCount] = {};  // mean pooled Cp over each of kBands

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -41,11 +42,14 @@ std::string kernel_phrase(const CaseResult& cr) {
 
 // Where each similarity curve's compared window ends.
 std::string compared_windows(const std::vector<CaseResult>& cases) {
+  std::vector<std::string> parts;  // one per deadrise: its presets share the curve
+  for (const CaseResult& cr : cases) {
+    if (!cr.own_curve()) continue;
+    std::string part = fmt::format("zeta <= {} at {} deg", g3(cr.zeta_cut), cr.c->deadrise_deg);
+    if (std::find(parts.begin(), parts.end(), part) == parts.end()) parts.push_back(std::move(part));
+  }
   std::string s;
-  for (const CaseResult& cr : cases)
-    if (cr.own_curve())
-      s += fmt::format("{}zeta <= {} at {} deg", s.empty() ? "" : ", ", g3(cr.zeta_cut),
-                       cr.c->deadrise_deg);
+  for (const std::string& part : parts) s += (s.empty() ? "" : ", ") + part;
   return s.empty() ? std::string("none (no similarity solution)") : s;
 }
 
@@ -103,13 +107,16 @@ std::string method_note(const std::vector<CaseResult>& cases) {
       "`verification/cases/zhao_faltinsen/README.md` (\"From sensor readings to Cp(ζ)\"). Its "
       "numbers here: readings judged: {}, the run files' other reading shown beside them, not "
       "judged; a reading is used where its Shepard weight is >= {}; pooled over t in [{}, {}] T "
-      "in zeta bins of {} with at least {} readings; the peak is the largest bin at zeta <= {}; "
+      "in zeta bins of {} with at least {} readings; the peak is the largest bin at zeta <= {} "
+      "with readings in at least {} of the ringing sub-windows (so that its standard error is "
+      "measured); "
       "compared window: {} (where the similarity curve, past its peak, falls below {} % of the "
       "peak); force: the first bin held down to the keel; ringing: {} sub-windows of {} T; "
       "collapse: t = {}, {}, {} T on {} points up to the pooled peak; contact weight over zeta "
       "in [{}, {}]; first-contact spike over t <= {} T. Kernel: {}.",
       per_case(cases, [](const CaseResult& cr) { return cr.phys.reading; }), kMinSensorWeight,
-      kPoolStart, kPoolEnd, kZetaBinWidth, kMinBinCount, kPeakZetaMax, compared_windows(cases),
+      kPoolStart, kPoolEnd, kZetaBinWidth, kMinBinCount, kPeakZetaMax, kMinPeakWindows,
+      compared_windows(cases),
       100.0 * kJetFraction, kSpreadWindows, (kPoolEnd - kPoolStart) / kSpreadWindows,
       kCollapseTimes[0], kCollapseTimes[1], kCollapseTimes[2], kCollapsePoints, kContactZetaLo,
       kContactZetaHi, kSpikeEnd, per_case(cases, kernel_phrase));
