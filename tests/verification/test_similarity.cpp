@@ -108,6 +108,26 @@ BOOST_AUTO_TEST_CASE(wedge_30deg_peak_against_zhao_faltinsen) {
                      << ", force " << s.force_coefficient / mlm_force_coefficient(degrees(30.0)));
 }
 
+BOOST_AUTO_TEST_CASE(peak_is_the_largest_face_pressure) {
+  // Cp_max is the largest pressure on the face wherever it lies: at the spray root at 30 deg
+  // (refined between the face points, so at least the largest of them) and at the keel at 45 and
+  // 60 deg, where the similarity pressure has no spray-root peak (it then is the keel point
+  // itself, zeta = -1).
+  for (const double deadrise : {30.0, 45.0, 60.0}) {
+    const auto s = solve_similarity(deadrise, similarity_coarse_grid());
+    double largest = s.face.front().cp, zeta = s.face.front().zeta;
+    for (const auto& f : s.face)
+      if (f.cp > largest) largest = f.cp, zeta = f.zeta;
+    BOOST_TEST_MESSAGE(deadrise << " deg: Cp_max " << s.cp_max << " at " << s.zeta_max
+                       << ", largest face point " << largest << " at " << zeta);
+    BOOST_TEST(s.cp_max >= largest);
+    if (deadrise > 40.0) {
+      BOOST_TEST(s.cp_max == s.face.front().cp);
+      BOOST_TEST(std::fabs(s.zeta_max + 1.0) < 1e-12);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(jet_truncation_does_not_move_the_solution) {
   // Below the grid's end the jet is the tip's exact power law (a uniform stream in a thin wedge),
   // which the discretisation continues: ending the grid at log(eta) = -100 or about -200 must give

@@ -74,16 +74,19 @@ struct MinimizerDeleter {
   void operator()(gsl_min_fminimizer* m) const { gsl_min_fminimizer_free(m); }
 };
 
-// The peak: the largest sample, refined by Brent's method in log(xi) between its neighbours.
-void find_peak(SimilaritySolution& out, const std::vector<double>& xi, std::size_t best) {
+// The peak: the largest face sample face[best], refined by Brent's method in log(xi) between its
+// neighbours' parameters (xi_lo < xi_best < xi_hi). The keel (best = 0) and the jet tip end the
+// face: a largest sample there is the peak itself.
+void find_peak(SimilaritySolution& out, std::size_t best, double xi_lo, double xi_best,
+               double xi_hi) {
   out.cp_max = out.face[best].cp, out.zeta_max = out.face[best].zeta;
-  if (best == 0 || best + 1 >= xi.size()) return;
+  if (best == 0 || best + 1 >= out.face.size()) return;
   gsl_function F{&cp_at_log_xi, const_cast<SimilarityFlowState*>(&out.flow)};
   ScopedGslErrorHandlerOff guard;
   std::unique_ptr<gsl_min_fminimizer, MinimizerDeleter> m(
       gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent));
-  if (gsl_min_fminimizer_set(m.get(), &F, std::log(xi[best]), std::log(xi[best - 1]),
-                             std::log(xi[best + 1])) != GSL_SUCCESS)
+  if (gsl_min_fminimizer_set(m.get(), &F, std::log(xi_best), std::log(xi_lo), std::log(xi_hi)) !=
+      GSL_SUCCESS)
     return;
   for (int it = 0; it < 100; ++it) {
     gsl_min_fminimizer_iterate(m.get());
@@ -231,9 +234,10 @@ void read_face(SimilaritySolution& out) {
   std::vector<double> xi_of_face(out.face.size(), 1.0);
   for (std::size_t k = 0; k < xi.size(); ++k) xi_of_face[xi.size() - k] = xi[k];
   xi_of_face.back() = 0.0;
-  std::vector<double> bracket{xi_of_face[std::min(best + 1, out.face.size() - 1)],
-                              xi_of_face[best], xi_of_face[best > 0 ? best - 1 : 0]};
-  find_peak(out, bracket, 1);
+  if (best == 0 || best + 1 >= out.face.size())
+    find_peak(out, best, 0.0, 0.0, 0.0);
+  else
+    find_peak(out, best, xi_of_face[best + 1], xi_of_face[best], xi_of_face[best - 1]);
   find_spray_root(out);
   out.jet_tip_zeta = tip.zeta;
   out.jet_tip_angle_deg = out.flow.tip_exponent * 90.0;  // p = 2 alpha / pi
