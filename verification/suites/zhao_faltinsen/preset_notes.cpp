@@ -41,6 +41,24 @@ std::string limits_of(const CaseResult& cr, const std::vector<Verdict>& verdicts
   return s;
 }
 
+// The pair orders whose coarse error lies within 2 standard errors of the reference: an order
+// from an error the ringing can explain says how the noise changed, not that the scheme converges.
+std::string orders_of_noise(const CaseResult& cr) {
+  std::string s;
+  for (const QuantityLadder& q : quantity_ladders(cr)) {
+    if (!q.pair || !std::isfinite(q.pair_order)) continue;
+    const std::size_t c = *q.pair;
+    const double error = std::fabs(q.f[c] - q.ref), band = kTrendStandardErrors * q.se[c];
+    if (!(error < band)) continue;
+    s += fmt::format("{}{} at dx = {}: error {:.1f} % within 2 SE = {:.1f} %", s.empty() ? "" : "; ",
+                     q.key, format_significant(1000.0 * q.dx[c], 3) + "mm",
+                     100.0 * error / std::fabs(q.ref), 100.0 * band / std::fabs(q.ref));
+  }
+  return s.empty() ? s
+                   : "the coarse end of these pairs lies within the ringing, so their order "
+                     "measures the noise rather than convergence: " + s;
+}
+
 std::string case_summary(const CaseResult& cr, const std::vector<Verdict>& verdicts) {
   if (!ladder_complete(cr)) return fmt::format("{} deg: a run failed", cr.c->deadrise_deg);
   const RunMeasure& m = cr.runs.back();
@@ -58,6 +76,8 @@ std::string case_summary(const CaseResult& cr, const std::vector<Verdict>& verdi
     if (q.pair && std::isfinite(q.pair_order))
       orders += fmt::format("{}{} {}", orders.empty() ? "" : ", ", q.key, g3(q.pair_order));
   if (!orders.empty()) s += "; pair orders of the errors: " + orders;
+  const std::string noise = orders_of_noise(cr);
+  if (!noise.empty()) s += " (" + noise + ")";
   const std::string limits = limits_of(cr, verdicts);
   s += limits.empty() ? std::string("; every judged quantity meets its target")
                       : "; limited by " + limits;
