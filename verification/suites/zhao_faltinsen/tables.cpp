@@ -32,6 +32,7 @@ Table runs_table_frame() {
               "preset",
               "dx",
               "delta/dx",
+              "wetted half-width at 0.5 T / dx",
               "particles",
               "steps",
               "threads",
@@ -71,10 +72,19 @@ std::string other_reading_cell(const RunMeasure& m) {
                      g3(m.mlm_lower_other));
 }
 
+// Wagner's wetted half-width at the start of the pooling window, c(T/2) = B/4 (c(T) = B/2), in
+// spacings: how many particles span the face that the pooled profile is read on. delta/dx
+// measures the jet root; this, the face. At high deadrise the jet root is thick (delta grows as
+// tan beta) while the face still spans only B/(4 dx).
+double wetted_half_width_over_dx(const CaseResult& cr, const RunMeasure& m) {
+  return kPoolStart * 0.5 * cr.phys.breadth / m.dx;
+}
+
 std::vector<std::string> run_row(const CaseResult& cr, const RunMeasure& m, double cf_ref) {
   const RunSummary& r = m.run;
   if (!r.completed)
-    return {cr.c->name, cr.preset_name(), m.label, g3(m.delta_over_dx), g4(r.particles),
+    return {cr.c->name, cr.preset_name(), m.label, g3(m.delta_over_dx),
+            g3(wetted_half_width_over_dx(cr, m)), g4(r.particles),
             g4(r.steps), g3(r.threads), g3(r.wall), "", "failed: " + r.failure, r.diagnosis};
   const auto cmp = [&](double CurveComparison::*what) { return m.cmp ? g3((*m.cmp).*what) : "-"; };
   std::string bands;
@@ -84,6 +94,7 @@ std::vector<std::string> run_row(const CaseResult& cr, const RunMeasure& m, doub
           cr.preset_name(),
           m.label,
           g3(m.delta_over_dx),
+          g3(wetted_half_width_over_dx(cr, m)),
           whole(r.particles),
           whole(r.steps),
           whole(r.threads),
