@@ -76,6 +76,14 @@ void apply_zhao_faltinsen_environment(ZhaoFaltinsenOptions& o) {
   o.resolutions = env_list("SLAMSPH_ZF_RESOLUTIONS", o.resolutions);
   o.deadrises = env_list("SLAMSPH_ZF_DEADRISES", o.deadrises);
   o.narrowed = std::getenv("SLAMSPH_ZF_DEADRISES") || std::getenv("SLAMSPH_ZF_RESOLUTIONS");
+  if (const char* v = std::getenv("SLAMSPH_ZF_SUITE_NAME"); v && *v) {
+    const std::string name(v);
+    if (!std::all_of(name.begin(), name.end(), [](char c) {
+          return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+        }))
+      throw std::invalid_argument("SLAMSPH_ZF_SUITE_NAME: expected [a-z0-9_]+, got \"" + name + "\"");
+    o.suite_name = name;
+  }
 }
 
 }  // namespace slamsph::verification

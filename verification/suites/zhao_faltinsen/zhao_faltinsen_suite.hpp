@@ -75,7 +75,10 @@ struct ZhaoFaltinsenOptions {
 //   SLAMSPH_ZF_DEADRISES, SLAMSPH_ZF_RESOLUTIONS (comma-separated degrees and metres): the
 //     acceptance variant only, a part of its ladder or explicit spacings in place of it
 //     (narrowed). The coarse variant always judges its whole run list.
-// Throws std::invalid_argument for a list entry that is not a number.
+//   SLAMSPH_ZF_SUITE_NAME=name ([a-z0-9_]+, acceptance only): the suite's name, so that a
+//     narrowed or re-spaced sweep writes <name>.results.toml and its figures beside the
+//     acceptance's own instead of over them (the run files are shared).
+// Throws std::invalid_argument for a list entry that is not a number or a malformed name.
 void apply_zhao_faltinsen_environment(ZhaoFaltinsenOptions& options);
 
 // Runs the suite. Verdict case names "<case>/<preset>/dx_<mm>mm" (per run) or "<case>/<preset>"
