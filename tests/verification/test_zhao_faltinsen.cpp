@@ -15,7 +15,8 @@
 // zhao_faltinsen`.
 //
 // Environment: the suite's knobs (SLAMSPH_ZF_REUSE_RUNS, SLAMSPH_ZF_THREADS, SLAMSPH_ZF_PRESETS,
-// SLAMSPH_ZF_DEADRISES, SLAMSPH_ZF_RESOLUTIONS), read by apply_zhao_faltinsen_environment (zhao_faltinsen_suite.hpp).
+// SLAMSPH_ZF_DEADRISES, SLAMSPH_ZF_RESOLUTIONS, SLAMSPH_ZF_SUITE_NAME), read by
+// apply_zhao_faltinsen_environment (zhao_faltinsen_suite.hpp).
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
