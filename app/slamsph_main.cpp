@@ -347,10 +347,8 @@ int main(int argc, char** argv) {
   compare->add_option("--name", compare_options.name, "Report name ([a-z0-9_]+)")
       ->capture_default_str()
       ->check([](const std::string& n) {
-        const bool ok = !n.empty() && std::all_of(n.begin(), n.end(), [](char ch) {
-          return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_';
-        });
-        return ok ? std::string() : std::string("a name of [a-z0-9_]+");
+        return slamsph::verification::valid_file_stem(n) ? std::string()
+                                                         : std::string("a name of [a-z0-9_]+");
       });
 #endif
 

@@ -226,12 +226,6 @@ void render_figure(const Figure& f, const PreparedFigure& p, const fs::path& png
 
 }  // namespace
 
-bool valid_figure_name(const std::string& name) {
-  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-  });
-}
-
 PreparedFigure prepare_figure(const Figure& f, const std::string& context) {
   PreparedFigure p;
   for (std::size_t j = 0; j < f.series.size(); ++j) {

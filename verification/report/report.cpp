@@ -65,7 +65,7 @@ void write_report(const SuiteResults& results, const std::filesystem::path& out_
   for (std::size_t i = 0; i < results.figures.size(); ++i) {
     const Figure& f = results.figures[i];
     const std::string fctx = fmt::format("{}, figure '{}'", context, f.name);
-    if (!valid_figure_name(f.name))
+    if (!valid_file_stem(f.name))
       throw std::runtime_error(
           fmt::format("{}: figure name must be non-empty and use only [a-z0-9_]", fctx));
     if (!names.insert(f.name).second)

@@ -38,7 +38,6 @@ struct PreparedFigure {
   std::string note;                     // what was left out, for the caption; empty if nothing
 };
 
-bool valid_figure_name(const std::string& name);
 // The points of `f` that can be drawn; throws for mismatched x/y lengths or an unknown style.
 PreparedFigure prepare_figure(const Figure& f, const std::string& context);
 // <suite>_<figure>.png: the image's file name beside the pages.

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include "solver/toml_reader.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -14,6 +15,13 @@
 #include <string_view>
 
 namespace slamsph::verification {
+
+bool valid_file_stem(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
 namespace {
 
 namespace fs = std::filesystem;

@@ -41,6 +41,9 @@ struct SuiteResults {
   std::string code_version;   // of the solver that produced it
 };
 
+// A name used as a file stem by results, figures and reports: non-empty, [a-z0-9_] only.
+bool valid_file_stem(const std::string& name);
+
 // <dir>/<suite>.results.toml; creates dir. Throws std::runtime_error naming the file on failure.
 std::filesystem::path write_suite_results(const SuiteResults& results,
                                           const std::filesystem::path& dir);

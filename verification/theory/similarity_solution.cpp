@@ -75,12 +75,13 @@ struct MinimizerDeleter {
 };
 
 // The peak: the largest face sample face[best], refined by Brent's method in log(xi) between its
-// neighbours' parameters (xi_lo < xi_best < xi_hi). The keel (best = 0) and the jet tip end the
-// face: a largest sample there is the peak itself.
-void find_peak(SimilaritySolution& out, std::size_t best, double xi_lo, double xi_best,
-               double xi_hi) {
+// neighbours (xi_of_face[k] is face[k]'s parameter, decreasing from the keel). The keel (best = 0)
+// and the jet tip end the face: a largest sample there is the peak itself.
+void find_peak(SimilaritySolution& out, const std::vector<double>& xi_of_face, std::size_t best) {
   out.cp_max = out.face[best].cp, out.zeta_max = out.face[best].zeta;
   if (best == 0 || best + 1 >= out.face.size()) return;
+  const double xi_lo = xi_of_face[best + 1], xi_best = xi_of_face[best],
+               xi_hi = xi_of_face[best - 1];
   gsl_function F{&cp_at_log_xi, const_cast<SimilarityFlowState*>(&out.flow)};
   ScopedGslErrorHandlerOff guard;
   std::unique_ptr<gsl_min_fminimizer, MinimizerDeleter> m(
@@ -234,10 +235,7 @@ void read_face(SimilaritySolution& out) {
   std::vector<double> xi_of_face(out.face.size(), 1.0);
   for (std::size_t k = 0; k < xi.size(); ++k) xi_of_face[xi.size() - k] = xi[k];
   xi_of_face.back() = 0.0;
-  if (best == 0 || best + 1 >= out.face.size())
-    find_peak(out, best, 0.0, 0.0, 0.0);
-  else
-    find_peak(out, best, xi_of_face[best + 1], xi_of_face[best], xi_of_face[best - 1]);
+  find_peak(out, xi_of_face, best);
   find_spray_root(out);
   out.jet_tip_zeta = tip.zeta;
   out.jet_tip_angle_deg = out.flow.tip_exponent * 90.0;  // p = 2 alpha / pi

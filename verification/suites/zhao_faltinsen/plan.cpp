@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "solver/scene_physics.hpp"
+#include "verification/report/results.hpp"
 #include "verification/suites/common/cases_dir.hpp"
 #include "verification/theory/wedge_theory.hpp"
 
@@ -78,9 +79,7 @@ void apply_zhao_faltinsen_environment(ZhaoFaltinsenOptions& o) {
   o.narrowed = std::getenv("SLAMSPH_ZF_DEADRISES") || std::getenv("SLAMSPH_ZF_RESOLUTIONS");
   if (const char* v = std::getenv("SLAMSPH_ZF_SUITE_NAME"); v && *v) {
     const std::string name(v);
-    if (!std::all_of(name.begin(), name.end(), [](char c) {
-          return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-        }))
+    if (!valid_file_stem(name))
       throw std::invalid_argument("SLAMSPH_ZF_SUITE_NAME: expected [a-z0-9_]+, got \"" + name + "\"");
     o.suite_name = name;
   }

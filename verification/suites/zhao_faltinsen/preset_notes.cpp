@@ -43,9 +43,9 @@ std::string limits_of(const CaseResult& cr, const std::vector<Verdict>& verdicts
 
 // The pair orders whose coarse error lies within 2 standard errors of the reference: an order
 // from an error the ringing can explain says how the noise changed, not that the scheme converges.
-std::string orders_of_noise(const CaseResult& cr) {
+std::string orders_of_noise(const std::vector<QuantityLadder>& ladders) {
   std::string s;
-  for (const QuantityLadder& q : quantity_ladders(cr)) {
+  for (const QuantityLadder& q : ladders) {
     if (!q.pair || !std::isfinite(q.pair_order)) continue;
     const std::size_t c = *q.pair;
     const double error = std::fabs(q.f[c] - q.ref), band = kTrendStandardErrors * q.se[c];
@@ -72,11 +72,12 @@ std::string case_summary(const CaseResult& cr, const std::vector<Verdict>& verdi
   if (cr.own_curve())
     s += fmt::format(", force {:+.1f} %", 100.0 * (m.cf / cr.reference_force() - 1.0));
   std::string orders;
-  for (const QuantityLadder& q : quantity_ladders(cr))
+  const std::vector<QuantityLadder> ladders = quantity_ladders(cr);
+  for (const QuantityLadder& q : ladders)
     if (q.pair && std::isfinite(q.pair_order))
       orders += fmt::format("{}{} {}", orders.empty() ? "" : ", ", q.key, g3(q.pair_order));
   if (!orders.empty()) s += "; pair orders of the errors: " + orders;
-  const std::string noise = orders_of_noise(cr);
+  const std::string noise = orders_of_noise(ladders);
   if (!noise.empty()) s += " (" + noise + ")";
   const std::string limits = limits_of(cr, verdicts);
   s += limits.empty() ? std::string("; every judged quantity meets its target")
