@@ -222,7 +222,8 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
         std::tuple<FT...> terms{FT(P, i, params)...};
         sum(kernel, nb, m, P, i, params, terms);
         std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
-      } else {
+      } else if constexpr (sizeof...(WT) > 0 || kComputesL) {
+        // (A pass with nothing to compute for walls and the body does not visit them.)
         std::tuple<WT...> terms{WT(P, i, params)...};
         sum(kernel, nb, m, P, i, params, terms);
         std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);

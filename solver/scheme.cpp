@@ -195,7 +195,7 @@ void Scheme::wall_pressure(Particles& P, const NeighbourList& list, double body_
 }
 
 EvaluationSummary Scheme::evaluate(Particles& P, const NeighbourList& list, bool filter_now,
-                                   double body_ax, double body_ay) const {
+                                   double body_ax, double body_ay, bool corrector_reads) const {
   EvaluationSummary summary;
   kernel_sums(P, list, filter_now);
   if (config_.free_surface)
@@ -207,7 +207,11 @@ EvaluationSummary Scheme::evaluate(Particles& P, const NeighbourList& list, bool
       viscous_penalty_viscosity(kernel, list, P, config_.fluid_viscosity, config_.solid_viscosity);
       return 0;
     });
-  forces(P, list);  // with the gradient correction (3.38) in the same pass
+  // forces(), with the gradient correction (3.38) in the force pass, and the delta+ shift only
+  // where the corrector will apply it (nothing else reads it; the next evaluation overwrites it).
+  density_gradient(P, list);
+  forces_(*this, P, list);
+  if (corrector_reads) delta_plus_shift(P, list);
   return summary;
 }
 

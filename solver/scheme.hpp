@@ -62,8 +62,12 @@ class Scheme {
   // detection, pressure (3.33), then gradient correction, continuity and momentum rates in one
   // pass (forces()).
   // `boundary` is what the wall pressure extrapolation needs (gravity is the scheme's own).
+  // `corrector_reads`: these rates feed a corrector (the half-step evaluation of a step). Only
+  // then is the delta+ shift computed: the corrector alone applies it (Sun et al. 2017), so the
+  // evaluations at a step's start leave the last one in place, unread, and save its pass.
   EvaluationSummary evaluate(Particles& P, const NeighbourList& list, bool filter_now,
-                             double body_ax = 0.0, double body_ay = 0.0) const;
+                             double body_ax = 0.0, double body_ay = 0.0,
+                             bool corrector_reads = true) const;
 
   // The variant's parts, also callable alone (tests, benchmarks).
   void kernel_sums(Particles& P, const NeighbourList& list, bool filter_now) const;

@@ -129,7 +129,8 @@ void Simulation::rates(Stage stage, bool filter_now) {
   // The wall pressure's inertial term takes the body's acceleration: prescribed, or from the
   // latest load (at the half step before a step's start, at t^n within it) and gravity.
   const Point2 a = body_ ? body_->acceleration() : Point2{0.0, 0.0};
-  scheme_.evaluate(P_, list_, filter_now, a.x, a.y);
+  // The delta+ shift is applied by the corrector only, which integrates the half-step rates.
+  scheme_.evaluate(P_, list_, filter_now, a.x, a.y, stage == Stage::HalfStep);
   // The layers' relaxation joins the rates, so that both stages of the step integrate it
   // (solver/terms/absorbing_layer.hpp says why there and not after the corrector).
   if (layer_) layer_->add_relaxation(P_);
