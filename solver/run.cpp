@@ -375,8 +375,17 @@ bool reusable_run_file(const std::string& path, const Scene& scene) {
   if (!std::filesystem::exists(path, ec)) return false;
   try {
     const RunRecord run(path);
-    return run.has_attribute("resolved_options_hash") && run.status() == "completed" &&
-           run.text("resolved_options_hash") == resolved_options_hash(scene);
+    if (!run.has_attribute("resolved_options_hash") || run.status() != "completed") return false;
+    const std::string recorded_hash = run.text("resolved_options_hash");
+    if (recorded_hash == resolved_options_hash(scene)) return true;
+    // The checkpoint interval changes nothing a run computes (a restarted run is the run never
+    // stopped, bit for bit: tests/cli/restart.sh), so a run that wrote checkpoints, to go on
+    // across a stop, is the same run as one that wrote none.
+    const Scene recorded = run.scene();
+    if (recorded.output.checkpoint_interval == scene.output.checkpoint_interval) return false;
+    Scene same = scene;
+    same.output.checkpoint_interval = recorded.output.checkpoint_interval;
+    return recorded_hash == resolved_options_hash(same);
   } catch (const std::exception&) {
     return false;
   }

@@ -78,8 +78,9 @@ inline constexpr double kBytesPerParticle = 700.0;
 std::string resolved_options_hash(const Scene& scene);
 
 // Whether the run file at `path` holds a completed run of exactly this scene (the hash of its
-// resolved options), so that a suite may judge it instead of running it again. False for a
-// missing or unreadable file, and for one written before the hash was recorded.
+// resolved options, output.checkpoint_interval aside), so that a suite may judge it instead of
+// running it again. False for a missing or unreadable file, and for one written before the hash
+// was recorded.
 bool reusable_run_file(const std::string& path, const Scene& scene);
 
 // The run file records the scene (run_attributes.hpp) and one series row (series_columns.hpp)

@@ -260,6 +260,16 @@ TEST(RunReuse, KeyedOnTheHashOfTheResolvedOptions) {
   EXPECT_FALSE(reusable_run_file(r.run_file, small_tank("reuse", {"run.end_time=0.02"})));
   EXPECT_FALSE(reusable_run_file(r.run_file, small_tank("reuse", {"scheme.cfl=0.09"})));
   EXPECT_FALSE(reusable_run_file(options.out_dir + "/missing.h5", scene));
+  // Checkpoints change no result: a run that wrote them is the run that wrote none, both ways;
+  // another option beside them still tells them apart.
+  EXPECT_TRUE(reusable_run_file(r.run_file, small_tank("reuse", {"output.checkpoint_interval=0.004"})));
+  EXPECT_FALSE(reusable_run_file(
+      r.run_file, small_tank("reuse", {"output.checkpoint_interval=0.004", "scheme.cfl=0.09"})));
+  const Scene checkpointed = small_tank("reuse_checkpointed", {"output.checkpoint_interval=0.004"});
+  const RunResult c = run_scene(checkpointed, options);
+  ASSERT_TRUE(c.completed) << c.diagnosis;
+  EXPECT_TRUE(reusable_run_file(c.run_file, small_tank("reuse_checkpointed")));
+  EXPECT_FALSE(reusable_run_file(c.run_file, small_tank("reuse_checkpointed", {"scheme.cfl=0.09"})));
 
   // A failed run of the same scene is not reused: density limit below the hydrostatic start.
   const Scene failing = small_tank("reuse_failed", {"health.max_density_deviation=1e-9"});
