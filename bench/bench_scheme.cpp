@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "solver/particle_columns.hpp"
 #include "solver/scene.hpp"
@@ -20,11 +21,13 @@ using namespace slamsph;
 
 namespace {
 
-Scene thesis_tank(double dx) {
+// Every scheme option at the preset's (thesis: the thesis defaults).
+Scene thesis_tank(double dx, SchemePreset preset = SchemePreset::Thesis) {
   Scene s;
   s.name = "bench_tank";
   s.dx = dx;
-  return s;  // every scheme option at its thesis default
+  s.scheme = scheme_preset(preset);
+  return s;
 }
 
 // Resident set size now, from /proc/self/statm (0 where it cannot be read).
@@ -43,14 +46,14 @@ struct SettledTank {
   double rss_bytes = 0.0;  // growth of the resident set while it was built and settled
 };
 
-// One settled simulation per resolution (dx in units of 0.1 mm), shared by the benchmarks
-// (building it is not measured).
-Simulation& tank(double dx, double* rss_bytes = nullptr) {
-  static std::map<long, SettledTank> sims;
-  SettledTank& t = sims[std::lround(dx * 1e4)];
+// One settled simulation per preset and resolution (dx in units of 0.1 mm), shared by the
+// benchmarks (building it is not measured).
+Simulation& tank(double dx, double* rss_bytes = nullptr, SchemePreset preset = SchemePreset::Thesis) {
+  static std::map<std::pair<int, long>, SettledTank> sims;
+  SettledTank& t = sims[{static_cast<int>(preset), std::lround(dx * 1e4)}];
   if (!t.sim) {
     const double before = resident_bytes();
-    t.sim = std::make_unique<Simulation>(thesis_tank(dx));
+    t.sim = std::make_unique<Simulation>(thesis_tank(dx, preset));
     for (int k = 0; k < 20; ++k) t.sim->step();  // leave the perfect lattice
     t.rss_bytes = resident_bytes() - before;
   }
@@ -144,6 +147,23 @@ void BM_FullStep(benchmark::State& state) {
   set_pair_counters(state, sim, threads);
 }
 
+// A whole step of each scheme preset (docs/presets.md) on the same tank at 10 mm: what a step of
+// the riemann and delta_plus presets costs beside the thesis's. Args: preset (0 thesis,
+// 1 riemann, 2 delta_plus), threads.
+void BM_PresetStep(benchmark::State& state) {
+  static const SchemePreset presets[] = {SchemePreset::Thesis, SchemePreset::Riemann,
+                                         SchemePreset::DeltaPlus};
+  const SchemePreset preset = presets[state.range(0)];
+  const int threads = static_cast<int>(state.range(1));
+  omp_set_num_threads(threads);
+  Simulation& sim = tank(0.01, nullptr, preset);
+  for (auto _ : state) benchmark::DoNotOptimize(sim.step());
+  state.SetLabel(to_string(preset));
+  state.counters["particle_steps_per_s"] = benchmark::Counter(
+      static_cast<double>(sim.particles().size()), benchmark::Counter::kIsIterationInvariantRate);
+  set_pair_counters(state, sim, threads);
+}
+
 }  // namespace
 
 BENCHMARK(BM_ForcePass)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
@@ -153,6 +173,10 @@ BENCHMARK(BM_NeighbourUpdate)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kM
 // Args: threads, dx in units of 0.1 mm.
 BENCHMARK(BM_FullStep)
     ->ArgsProduct({{1, 2}, {200, 100, 50, 25}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PresetStep)
+    ->ArgsProduct({{0, 1, 2}, {1, 2}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
