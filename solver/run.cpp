@@ -368,29 +368,6 @@ double estimated_particles(const Scene& scene) {
   return n;
 }
 
-std::string resolved_options_hash(const Scene& scene) { return options_hash(scene.resolved_options()); }
-
-bool reusable_run_file(const std::string& path, const Scene& scene) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return false;
-  try {
-    const RunRecord run(path);
-    if (!run.has_attribute("resolved_options_hash") || run.status() != "completed") return false;
-    const std::string recorded_hash = run.text("resolved_options_hash");
-    if (recorded_hash == resolved_options_hash(scene)) return true;
-    // The checkpoint interval changes nothing a run computes (a restarted run is the run never
-    // stopped, bit for bit: tests/cli/restart.sh), so a run that wrote checkpoints, to go on
-    // across a stop, is the same run as one that wrote none.
-    const Scene recorded = run.scene();
-    if (recorded.output.checkpoint_interval == scene.output.checkpoint_interval) return false;
-    Scene same = scene;
-    same.output.checkpoint_interval = recorded.output.checkpoint_interval;
-    return recorded_hash == resolved_options_hash(same);
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 namespace {
 
 // The run from its loop on, fresh or continued from `resumed`: the loop, then what the result and
