@@ -170,10 +170,10 @@ void Scheme::gradient_correction(Particles& P, const NeighbourList& list) const 
   if (config_.gradient_correction) correction_(*this, P, list);
 }
 
-void Scheme::forces(Particles& P, const NeighbourList& list) const {
+void Scheme::forces(Particles& P, const NeighbourList& list, bool with_delta_plus_shift) const {
   density_gradient(P, list);
   forces_(*this, P, list);
-  delta_plus_shift(P, list);
+  if (with_delta_plus_shift) delta_plus_shift(P, list);
 }
 
 void Scheme::density_gradient(Particles& P, const NeighbourList& list) const {
@@ -207,11 +207,9 @@ EvaluationSummary Scheme::evaluate(Particles& P, const NeighbourList& list, bool
       viscous_penalty_viscosity(kernel, list, P, config_.fluid_viscosity, config_.solid_viscosity);
       return 0;
     });
-  // forces(), with the gradient correction (3.38) in the force pass, and the delta+ shift only
-  // where the corrector will apply it (nothing else reads it; the next evaluation overwrites it).
-  density_gradient(P, list);
-  forces_(*this, P, list);
-  if (corrector_reads) delta_plus_shift(P, list);
+  // With the gradient correction (3.38) in the force pass, and the delta+ shift only where the
+  // corrector will apply it (nothing else reads it; the next evaluation overwrites it).
+  forces(P, list, corrector_reads);
   return summary;
 }
 

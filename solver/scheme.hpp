@@ -78,8 +78,9 @@ class Scheme {
   void gradient_correction(Particles& P, const NeighbourList& list) const;
   // (3.34) and (3.35), with L_i (3.38) computed and stored in the same pass when the correction is
   // on (or the formulation's continuity and momentum). With the renormalised density diffusion, the
-  // density-gradient pass runs first; with the delta+ shifting, its pass after.
-  void forces(Particles& P, const NeighbourList& list) const;
+  // density-gradient pass runs first; with the delta+ shifting, its pass after (left out where
+  // `with_delta_plus_shift` is false: evaluate()'s step-start rates, which nothing shifts with).
+  void forces(Particles& P, const NeighbourList& list, bool with_delta_plus_shift = true) const;
   // <grad rho>^L of delta-SPH alone (solver/terms/renormalised_density_gradient.hpp).
   void density_gradient(Particles& P, const NeighbourList& list) const;
   // The delta+ shift rates alone (solver/terms/delta_plus_shifting.hpp).
