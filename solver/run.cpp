@@ -188,31 +188,35 @@ class SnapshotSchedule {
   double dt_, next_ = 0.0;
 };
 
-// The progress line: simulated time, step, dt, ETA and throughput.
-void print_progress(std::ostream& out, const Simulation& sim, double start, double end,
-                    double wall) {
-  const double rate =
-      wall > 0 ? static_cast<double>(sim.steps()) * static_cast<double>(sim.particles().size()) / wall
-               : 0.0;
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(4) << "t = " << sim.time() << " / " << end << " s  step "
-    << sim.steps() << "  dt " << std::scientific << std::setprecision(2) << sim.last_dt()
-    << " s  ETA " << format_duration(wall * (end - sim.time()) / (sim.time() - start)) << "  "
-    << std::fixed << std::setprecision(3) << rate / 1e6 << " M particle-steps/s\n";
-  out << o.str() << std::flush;
-}
-
 // The wall time of a run: of this process, after what a run it continues had spent up to its
 // checkpoint.
 class RunWall {
  public:
   explicit RunWall(double before = 0.0) : before_(before) {}
   double seconds() const { return before_ + clock_.seconds(); }
+  double this_process() const { return clock_.seconds(); }
 
  private:
   double before_;
   WallClock clock_;
 };
+
+// The progress line: simulated time, step, dt, ETA and throughput. The rate is the whole run's
+// (its steps over its wall time, a continued run's included); the ETA extrapolates this process's
+// own pace, since `start` is where this process began.
+void print_progress(std::ostream& out, const Simulation& sim, double start, double end,
+                    const RunWall& wall) {
+  const double total = wall.seconds();
+  const double rate =
+      total > 0 ? static_cast<double>(sim.steps()) * static_cast<double>(sim.particles().size()) / total
+                : 0.0;
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(4) << "t = " << sim.time() << " / " << end << " s  step "
+    << sim.steps() << "  dt " << std::scientific << std::setprecision(2) << sim.last_dt()
+    << " s  ETA " << format_duration(wall.this_process() * (end - sim.time()) / (sim.time() - start))
+    << "  " << std::fixed << std::setprecision(3) << rate / 1e6 << " M particle-steps/s\n";
+  out << o.str() << std::flush;
+}
 
 // Flushes the series rows and the file whenever output.flush_seconds of wall time have passed
 // since the last flush, so that a killed run loses at most that much; the file records when.
@@ -314,7 +318,7 @@ LoopEnd run_loop(Simulation& sim, const Scene& scene, const RunOptions& options,
     }
     if (last && !regular_snapshot) snapshots.last(sim);
     if (options.progress && (sim.steps() % scene.output.progress_every == 0 || last))
-      print_progress(*options.progress, sim, start, end, wall.seconds());
+      print_progress(*options.progress, sim, start, end, wall);
     if (!health.ok() || end_state.stop_request != 0) break;
   }
   return end_state;
