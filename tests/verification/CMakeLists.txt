@@ -55,6 +55,16 @@ add_test(NAME verification.zhao_faltinsen_acceptance
           --report_level=short)
 set_tests_properties(verification.zhao_faltinsen_acceptance PROPERTIES LABELS acceptance
   TIMEOUT 28800 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+# The fine acceptance (plan.toml's [fine_ladder]: delta/dx = 2, 2 sqrt 2, 4 at 30 and 20 deg,
+# every preset): about 16 hours of runs on 2 free cores made afresh (30 deg about 20 min per
+# preset; 20 deg about 5 h per preset, 3 h of it the 1.89 mm run of 837 k particles), so it is
+# meant to judge run files kept from earlier runs (SLAMSPH_ZF_REUSE_RUNS=1); the timeout is three
+# times that estimate, for a shared machine. Label "acceptance" only.
+add_test(NAME verification.zhao_faltinsen_fine_acceptance
+  COMMAND verification_tests --run_test=zhao_faltinsen_fine_acceptance --log_level=message
+          --report_level=short)
+set_tests_properties(verification.zhao_faltinsen_fine_acceptance PROPERTIES LABELS acceptance
+  TIMEOUT 172800 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 
 # Hydrostatic equilibrium (test_hydrostatic.cpp). verification.hydrostatic above is the default
 # variant: a 1.0 m x 0.5 m tank at dx = 20, 14.3, 10 mm for 2 s each (about 3 minutes on 2 free

@@ -58,7 +58,6 @@ ZhaoFaltinsenOptions options_for(const std::string& variant, std::vector<double>
   ZhaoFaltinsenOptions o;
   o.variant = variant;
   o.resolutions = std::move(dx);
-  o.deadrises = {30.0, 20.0, 35.6, 15.0};
   o.cases_dir = cases_dir() / "zhao_faltinsen";
   o.run_dir = results_dir() / "zhao_faltinsen_runs" / variant;
   o.figure_dir = results_dir();
@@ -357,10 +356,62 @@ BOOST_AUTO_TEST_CASE(ladder_spacing_is_the_jet_root_thickness_per_step) {
   // The plan: a factor of 2 in spacing end to end, the thesis preset with no override, the
   // default the thesis preset.
   const zf::PlanFile plan = zf::read_plan_file(cases_dir() / "zhao_faltinsen" / "plan.toml");
-  BOOST_TEST(plan.delta_over_dx.back() / plan.delta_over_dx.front() == 2.0, tt::tolerance(1e-12));
+  BOOST_TEST(plan.ladder.delta_over_dx.back() / plan.ladder.delta_over_dx.front() == 2.0,
+             tt::tolerance(1e-12));
+  // The fine ladder: the same factor of 2 end to end, its coarsest step the acceptance's finest,
+  // so the 20 deg spacings are 3.78, 2.68 and 1.89 mm (delta(T) = 7.57 mm over 2, 2 sqrt 2, 4).
+  BOOST_TEST(plan.fine_ladder.delta_over_dx.back() / plan.fine_ladder.delta_over_dx.front() == 2.0,
+             tt::tolerance(1e-12));
+  BOOST_TEST(plan.fine_ladder.delta_over_dx.front() == plan.ladder.delta_over_dx.back());
+  const std::vector<double> fine20 = {3.78e-3, 2.68e-3, 1.89e-3};
+  for (std::size_t k = 0; k < fine20.size(); ++k)
+    BOOST_TEST(zf::ladder_spacing(0.718, degrees(20.0), 1.0, plan.fine_ladder.delta_over_dx[k]) ==
+               fine20[k]);
+  BOOST_TEST(plan.coarse_deadrises == (std::vector<double>{30.0, 20.0, 35.6, 15.0}),
+             tt::per_element());
+  BOOST_TEST(plan.ladder.deadrises == plan.coarse_deadrises, tt::per_element());
   BOOST_TEST(zf::find_preset(plan, "thesis").overrides.empty());
   BOOST_TEST(plan.default_presets == std::vector<std::string>{"thesis"}, tt::per_element());
   BOOST_CHECK_THROW(zf::find_preset(plan, "no_such_preset"), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(fine_ladder_plans_30_and_20_deg_one_octave_finer_with_every_preset) {
+  namespace zf = slamsph::verification::zhao_faltinsen;
+  ZhaoFaltinsenOptions o;
+  o.cases_dir = cases_dir() / "zhao_faltinsen";
+  o.run_dir = results_dir() / "zhao_faltinsen_runs" / "acceptance";
+  o.fine_ladder = true;
+  const zf::Plan plan = zf::plan_suite(o);
+  BOOST_TEST(plan.suite == "zhao_faltinsen_fine");
+  BOOST_TEST_REQUIRE(plan.cases.size() == 2u);
+  BOOST_TEST(plan.cases[0]->name == "deadrise_30");
+  BOOST_TEST(plan.cases[1]->name == "deadrise_20");
+  std::vector<std::string> presets;
+  for (const zf::SchemePreset* p : plan.presets) presets.push_back(p->name);
+  BOOST_TEST(presets == (std::vector<std::string>{"thesis", "riemann", "delta_plus"}),
+             tt::per_element());
+  // The spacings of the run files the fine ladders were judged from, and delta/dx within the
+  // rounding of a spacing to 3 digits in mm (at most 0.5e-3 of 1.89 mm, 0.27 %).
+  const std::vector<zf::PlannedStep> s30 = zf::planned_steps(plan, *plan.cases[0]);
+  const std::vector<zf::PlannedStep> s20 = zf::planned_steps(plan, *plan.cases[1]);
+  const std::vector<double> dx30 = {9.52e-3, 6.73e-3, 4.76e-3}, dx20 = {3.78e-3, 2.68e-3, 1.89e-3};
+  const std::vector<double> ratio = {2.0, 2.0 * std::sqrt(2.0), 4.0};
+  BOOST_TEST_REQUIRE(s30.size() == 3u);
+  BOOST_TEST_REQUIRE(s20.size() == 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    BOOST_TEST(s30[k].dx == dx30[k]);
+    BOOST_TEST(s20[k].dx == dx20[k]);
+    BOOST_TEST(s30[k].delta_over_dx == ratio[k], tt::tolerance(3e-3));
+    BOOST_TEST(s20[k].delta_over_dx == ratio[k], tt::tolerance(3e-3));
+  }
+  // Named deadrises and presets still narrow it; the fine ladder is the acceptance's alone.
+  o.deadrises = {20.0};
+  o.presets = {"delta_plus"};
+  const zf::Plan narrowed = zf::plan_suite(o);
+  BOOST_TEST(narrowed.cases.size() == 1u);
+  BOOST_TEST(narrowed.presets.size() == 1u);
+  o.variant = "coarse";
+  BOOST_CHECK_THROW(zf::plan_suite(o), std::invalid_argument);
 }
 
 BOOST_AUTO_TEST_CASE(one_sided_weight_is_the_kernel_integral_over_the_half_plane) {
@@ -439,7 +490,7 @@ BOOST_AUTO_TEST_CASE(environment_narrows_the_acceptance_sweep_only) {
   BOOST_TEST(a.resolutions == (std::vector<double>{0.01, 0.008}), tt::per_element());
   BOOST_TEST(c.reuse_runs);
   BOOST_TEST(!c.narrowed);
-  BOOST_TEST(c.deadrises == (std::vector<double>{30.0, 20.0, 35.6, 15.0}), tt::per_element());
+  BOOST_TEST(c.deadrises.empty());  // the plan's coarse deadrises
   BOOST_TEST(c.resolutions.empty());  // the plan's coarse spacing
   for (const ZhaoFaltinsenOptions* o : {&a, &c})
     BOOST_TEST(o->presets == (std::vector<std::string>{"thesis", "riemann"}), tt::per_element());
@@ -603,6 +654,24 @@ BOOST_AUTO_TEST_CASE(sweep) {
   // The ladder is the plan's (plan.toml), stated once. A narrowed sweep (SLAMSPH_ZF_DEADRISES /
   // SLAMSPH_ZF_RESOLUTIONS) judges only what it ran.
   const SuiteResults r = run_zhao_faltinsen_suite(options_for("acceptance", {}));
+  testing::write_results(r);
+  for (const Verdict& v : r.verdicts)
+    BOOST_TEST(v.case_name != "(not computed)", v.metric << ": " << v.detail);
+  testing::check_verdicts(r.verdicts, [](const Verdict&) { return true; });
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// ---- the fine acceptance (delta/dx = 2, 2 sqrt 2, 4 at 30 and 20 deg): label "acceptance" -----
+
+BOOST_AUTO_TEST_SUITE(zhao_faltinsen_fine_acceptance, *utf::disabled())
+
+BOOST_AUTO_TEST_CASE(sweep) {
+  // plan.toml's [fine_ladder]: its deadrises and every preset, the acceptance's metrics. The runs
+  // go where the acceptance's go, so the steps the two ladders share (delta/dx = 2) are one run.
+  ZhaoFaltinsenOptions o = options_for("acceptance", {});
+  o.fine_ladder = true;
+  const SuiteResults r = run_zhao_faltinsen_suite(o);
   testing::write_results(r);
   for (const Verdict& v : r.verdicts)
     BOOST_TEST(v.case_name != "(not computed)", v.metric << ": " << v.detail);

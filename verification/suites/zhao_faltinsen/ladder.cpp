@@ -29,6 +29,22 @@ std::vector<SchemePreset> read_presets(Section& doc) {
   return out;
 }
 
+void read_deadrises(Section& t, std::vector<double>& out) {
+  if (!t.numbers("deadrises", out) || out.empty())
+    t.missing("deadrises", "a list of deadrise angles in degrees");
+}
+
+void read_ladder(Section& t, PlanLadder& out) {
+  if (!t.numbers("delta_over_dx", out.delta_over_dx) || out.delta_over_dx.empty())
+    t.missing("delta_over_dx", "a list of delta/dx, coarse to fine");
+  for (std::size_t i = 0; i < out.delta_over_dx.size(); ++i)
+    if (!(out.delta_over_dx[i] > 0.0) ||
+        (i > 0 && !(out.delta_over_dx[i] > out.delta_over_dx[i - 1])))
+      t.fail("delta_over_dx", "expected positive values increasing from coarse to fine");
+  read_deadrises(t, out.deadrises);
+  t.strings("presets", out.presets);
+}
+
 }  // namespace
 
 PlanFile read_plan_file(const std::filesystem::path& path) {
@@ -39,24 +55,28 @@ PlanFile read_plan_file(const std::filesystem::path& path) {
   Section doc(L, "", &root);
   PlanFile p;
   Section ladder = doc.table("ladder");
-  if (!ladder.numbers("delta_over_dx", p.delta_over_dx) || p.delta_over_dx.empty())
-    ladder.missing("delta_over_dx", "a list of delta/dx, coarse to fine");
-  for (std::size_t i = 0; i < p.delta_over_dx.size(); ++i)
-    if (!(p.delta_over_dx[i] > 0.0) || (i > 0 && !(p.delta_over_dx[i] > p.delta_over_dx[i - 1])))
-      ladder.fail("delta_over_dx", "expected positive values increasing from coarse to fine");
+  read_ladder(ladder, p.ladder);
+  Section fine = doc.table("fine_ladder");
+  read_ladder(fine, p.fine_ladder);
   Section coarse = doc.table("coarse");
   coarse.number("dx", p.coarse_dx, {positive, "a positive spacing in metres"});
+  read_deadrises(coarse, p.coarse_deadrises);
   p.presets = read_presets(doc);
   Section presets = doc.table("presets");
   presets.strings("default", p.default_presets);
   L.finish(root);
-  for (const std::string& name : p.default_presets) {
-    bool known = false;
-    for (const SchemePreset& s : p.presets) known = known || s.name == name;
-    if (!known)
-      throw toml_reader::InputError(path.string(), "presets.default",
-                                    "preset \"" + name + "\" has no [[preset]] table");
-  }
+  const auto check_known = [&](const std::vector<std::string>& names, const char* key) {
+    for (const std::string& name : names) {
+      bool known = false;
+      for (const SchemePreset& s : p.presets) known = known || s.name == name;
+      if (!known)
+        throw toml_reader::InputError(path.string(), key,
+                                      "preset \"" + name + "\" has no [[preset]] table");
+    }
+  };
+  check_known(p.default_presets, "presets.default");
+  check_known(p.ladder.presets, "ladder.presets");
+  check_known(p.fine_ladder.presets, "fine_ladder.presets");
   return p;
 }
 

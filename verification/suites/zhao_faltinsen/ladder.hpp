@@ -1,7 +1,8 @@
 #pragma once
-// The Zhao-Faltinsen suite's ladder and scheme presets, as plan.toml in the case folder gives
-// them (one place): the resolution ladder in delta/dx, the coarse variant's spacing, the scheme
-// presets (a name and its scene overrides) and the presets run by default.
+// The Zhao-Faltinsen suite's run lists and scheme presets, as plan.toml in the case folder gives
+// them (one place): the acceptance's resolution ladder in delta/dx and the fine acceptance's, each
+// with its deadrises, the coarse variant's spacing and deadrises, the scheme presets (a name and
+// its scene overrides) and the presets run by default.
 //
 // Resolution in delta/dx: Wagner's jet-root thickness delta = V t tan(beta) / 4 per particle
 // spacing, taken at t = T = B tan(beta) / (pi V), the end of the similarity window, so
@@ -18,15 +19,25 @@ struct SchemePreset {
   std::vector<std::string> overrides;  // scene overrides (key=value); none for "thesis"
 };
 
+// A ladder of the plan: delta/dx coarse to fine (increasing), the deadrises it judges and the
+// presets it runs when none is named (empty: the plan's default presets).
+struct PlanLadder {
+  std::vector<double> delta_over_dx;
+  std::vector<double> deadrises;
+  std::vector<std::string> presets;
+};
+
 struct PlanFile {
-  std::vector<double> delta_over_dx;  // the ladder, coarse to fine (increasing)
-  double coarse_dx = 0.0;             // [m], the coarse variant's one step
-  std::vector<SchemePreset> presets;  // every preset the suite knows
+  PlanLadder ladder;                   // [ladder]: the acceptance
+  PlanLadder fine_ladder;              // [fine_ladder]: the fine acceptance, one octave finer
+  double coarse_dx = 0.0;              // [m], the coarse variant's one step
+  std::vector<double> coarse_deadrises;
+  std::vector<SchemePreset> presets;   // every preset the suite knows
   std::vector<std::string> default_presets;
 };
 
 // Reads plan.toml (throws toml_reader::InputError naming the file, key and line on any error:
-// an unknown key, a ladder not increasing, a default preset that is not defined).
+// an unknown key, a ladder not increasing, no deadrise, a preset named that is not defined).
 PlanFile read_plan_file(const std::filesystem::path& path);
 
 // The preset of that name (throws std::invalid_argument naming the known ones).

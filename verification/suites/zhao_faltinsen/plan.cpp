@@ -106,22 +106,32 @@ const ZhaoFaltinsenCase& case_for(double deadrise) {
 
 Plan plan_suite(const ZhaoFaltinsenOptions& opt) {
   Plan p;
-  p.suite = !opt.suite_name.empty()       ? opt.suite_name
-            : opt.variant == "acceptance" ? std::string("zhao_faltinsen")
-                                          : "zhao_faltinsen_" + opt.variant;
+  const bool acceptance = opt.variant == "acceptance";
+  if (opt.fine_ladder && !acceptance)
+    throw std::invalid_argument("run_zhao_faltinsen_suite: the fine ladder is the acceptance's");
+  p.suite = !opt.suite_name.empty() ? opt.suite_name
+            : opt.fine_ladder       ? std::string("zhao_faltinsen_fine")
+            : acceptance            ? std::string("zhao_faltinsen")
+                                    : "zhao_faltinsen_" + opt.variant;
   if (opt.run_dir.empty())
     throw std::invalid_argument("run_zhao_faltinsen_suite: run_dir is empty");
   p.cases_dir = opt.cases_dir.empty() ? verification_cases_dir() / "zhao_faltinsen" : opt.cases_dir;
   p.metrics_file = opt.metrics_file.empty() ? p.cases_dir / "metrics.toml" : opt.metrics_file;
   p.file = read_plan_file(opt.plan_file.empty() ? p.cases_dir / "plan.toml" : opt.plan_file);
   p.refs = opt.references ? *opt.references : ReferenceSearchPath::standard();
+  const PlanLadder& ladder = opt.fine_ladder ? p.file.fine_ladder : p.file.ladder;
   p.dxs = opt.resolutions;
-  if (p.dxs.empty() && opt.variant != "acceptance") p.dxs = {p.file.coarse_dx};
-  if (p.dxs.empty()) p.ladder = p.file.delta_over_dx;
+  if (p.dxs.empty() && !acceptance) p.dxs = {p.file.coarse_dx};
+  if (p.dxs.empty()) p.ladder = ladder.delta_over_dx;
   std::sort(p.dxs.begin(), p.dxs.end(), std::greater<double>());
-  for (double deadrise : opt.deadrises) p.cases.push_back(&case_for(deadrise));
-  for (const std::string& name : opt.presets.empty() ? p.file.default_presets : opt.presets)
-    p.presets.push_back(&find_preset(p.file, name));
+  const std::vector<double>& deadrises = !opt.deadrises.empty() ? opt.deadrises
+                                         : acceptance           ? ladder.deadrises
+                                                                : p.file.coarse_deadrises;
+  for (double deadrise : deadrises) p.cases.push_back(&case_for(deadrise));
+  const std::vector<std::string>& presets = !opt.presets.empty()               ? opt.presets
+                                            : acceptance && !ladder.presets.empty() ? ladder.presets
+                                                                              : p.file.default_presets;
+  for (const std::string& name : presets) p.presets.push_back(&find_preset(p.file, name));
   if (p.presets.empty()) throw std::invalid_argument("run_zhao_faltinsen_suite: no preset");
   return p;
 }

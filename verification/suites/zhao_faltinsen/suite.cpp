@@ -2,6 +2,7 @@
 // figures, tables, notes.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <exception>
 #include <string>
 #include <utility>
@@ -65,6 +66,32 @@ void drop_metrics_not_run(SuiteResults& res) {
       "not judged here.");
 }
 
+// The fine ladder judges its own deadrises: the acceptance metrics of the others (the metrics
+// file holds all four) are dropped with a note, not failed as not computed.
+void drop_metrics_of_cases_not_planned(SuiteResults& res, const Plan& plan,
+                                       const std::string& variant) {
+  std::size_t dropped = 0;
+  std::vector<Verdict> kept;
+  std::string planned;
+  for (const ZhaoFaltinsenCase* c : plan.cases) planned += (planned.empty() ? "" : ", ") + c->name;
+  for (const Verdict& v : res.verdicts) {
+    bool other_case = false;
+    for (const ZhaoFaltinsenCase& c : zhao_faltinsen_cases()) {
+      const std::string head = variant + "." + c.name + ".";
+      const bool planned_case = std::any_of(plan.cases.begin(), plan.cases.end(),
+                                            [&](const ZhaoFaltinsenCase* p) { return p == &c; });
+      other_case = other_case || (!planned_case && v.metric.compare(0, head.size(), head) == 0);
+    }
+    if (other_case && v.case_name == "(not computed)")
+      ++dropped;
+    else
+      kept.push_back(v);
+  }
+  res.verdicts = std::move(kept);
+  res.notes.push_back("The fine ladder judges " + planned + ": " + std::to_string(dropped) +
+                      " acceptance metrics of the other deadrises are not judged here.");
+}
+
 template <class T>
 void append(std::vector<T>& to, std::vector<T> from) {
   to.insert(to.end(), std::make_move_iterator(from.begin()), std::make_move_iterator(from.end()));
@@ -77,8 +104,8 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
   const Plan plan = plan_suite(opt);
   SuiteResults res;
   res.suite = plan.suite;
-  res.title = fmt::format("Constant-velocity wedge entry against Zhao & Faltinsen (1993) ({})",
-                          opt.variant);
+  res.title = fmt::format("Constant-velocity wedge entry against Zhao & Faltinsen (1993) ({}{})",
+                          opt.variant, opt.fine_ladder ? ", fine ladder" : "");
   res.code_version = code_version();
   suites::MetricBook book(plan.metrics_file, opt.variant);
 
@@ -110,7 +137,10 @@ SuiteResults run_zhao_faltinsen_suite(const ZhaoFaltinsenOptions& opt) {
   append(res.notes, failure_explanations(cases, res.verdicts));
   append(res.notes, odd_run_notes(cases));
   append(res.notes, skipped_note(book.skipped()));
-  if (opt.narrowed) drop_metrics_not_run(res);
+  if (opt.narrowed)
+    drop_metrics_not_run(res);
+  else if (opt.fine_ladder)
+    drop_metrics_of_cases_not_planned(res, plan, opt.variant);
 
   // What the suite cost: this call, plus the recorded wall time of every run it reused.
   res.wall_seconds = clock.seconds();

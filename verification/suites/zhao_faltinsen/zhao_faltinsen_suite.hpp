@@ -45,9 +45,14 @@ struct ZhaoFaltinsenOptions {
   // Explicit spacings dx [m], any order, in place of the plan's (the acceptance's ladder in
   // delta/dx, the coarse variant's one dx); empty: the plan's.
   std::vector<double> resolutions;
-  // Scheme presets by name (plan.toml's [[preset]] tables); empty: the plan's default.
+  // Scheme presets by name (plan.toml's [[preset]] tables); empty: the ladder's presets, else the
+  // plan's default.
   std::vector<std::string> presets;
-  std::vector<double> deadrises = {30.0, 20.0, 35.6, 15.0};  // a subset of zhao_faltinsen_cases()
+  // The acceptance on plan.toml's [fine_ladder] (its delta/dx, deadrises and default presets) in
+  // place of [ladder]; the metrics stay the acceptance's. Named "zhao_faltinsen_fine".
+  bool fine_ladder = false;
+  // A subset of zhao_faltinsen_cases(); empty: the plan's ([coarse], [ladder] or [fine_ladder]).
+  std::vector<double> deadrises;
   std::filesystem::path cases_dir;     // empty: verification_cases_dir() / "zhao_faltinsen"
   std::filesystem::path metrics_file;  // empty: cases_dir / "metrics.toml"
   std::filesystem::path plan_file;     // empty: cases_dir / "plan.toml"
@@ -63,7 +68,9 @@ struct ZhaoFaltinsenOptions {
   bool narrowed = false;
   std::ostream* progress = nullptr;  // one line per run (and the solver's progress lines)
   std::optional<ReferenceSearchPath> references;  // empty: ReferenceSearchPath::standard()
-  std::string suite_name;  // empty: "zhao_faltinsen" (acceptance) or "zhao_faltinsen_<variant>"
+  // empty: "zhao_faltinsen" (acceptance), "zhao_faltinsen_fine" (on the fine ladder) or
+  // "zhao_faltinsen_<variant>"
+  std::string suite_name;
   std::vector<std::string> overrides;  // extra scene overrides for every run (key=value)
 };
 
