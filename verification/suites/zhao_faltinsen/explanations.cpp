@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "solver/run.hpp"
+#include "verification/suites/zhao_faltinsen/cp_profile.hpp"
 #include "verification/suites/zhao_faltinsen/face_contact.hpp"
 #include "verification/suites/zhao_faltinsen/judge.hpp"
 #include "verification/suites/zhao_faltinsen/notes.hpp"
@@ -94,6 +95,27 @@ std::string explain_self_similarity(const CaseResult& cr, const RunMeasure& m) {
       g3(depth_dcp(1.0)), g3(ph.c0), g3(2.0 * ph.H / ph.c0 / ph.T));
 }
 
+// Where the pooled force differs from the body's: the readings past the compared window (the
+// jet root and the jet), where the similarity solution carries almost none of its force.
+std::string explain_force(const CaseResult& cr, const RunMeasure& m) {
+  if (!cr.own_curve() || m.pooled.zeta.empty()) return "";
+  const double ref = cr.reference_force(), beta = cr.phys.beta, cut = cr.zeta_cut;
+  const double cf_cut = force_coefficient(m.pooled.zeta, m.pooled.cp, beta, cut);
+  const double ref_curve = force_coefficient(cr.curve->x, cr.curve->y, beta);
+  const double ref_cut = force_coefficient(cr.curve->x, cr.curve->y, beta, cut);
+  return fmt::format(
+      " Force: the pooled profile gives F/(rho V^3 t) = {} ({:+.1f} % from the similarity "
+      "solution's {}), the body's pair force {} ({:+.1f} %). The pooled readings past the "
+      "compared window (zeta > {}, the jet root and the jet) carry {} of it ({:.1f} %), where "
+      "the similarity solution carries {}: up to zeta {} the pooled force is {} against {} "
+      "({:+.1f} %). A Shepard reading divides by the fluid's weight, so a face point beside the "
+      "thin jet reads the pressure of the few particles in reach at full weight, where the "
+      "pair force counts only the fluid that is there.",
+      g4(m.cf), 100.0 * (m.cf / ref - 1.0), g4(ref), g4(m.cf_pair), 100.0 * (m.cf_pair / ref - 1.0),
+      g3(cut), g3(m.cf - cf_cut), 100.0 * (m.cf - cf_cut) / m.cf, g3(ref_curve - ref_cut), g3(cut),
+      g4(cf_cut), g4(ref_cut), 100.0 * (cf_cut / ref_cut - 1.0));
+}
+
 // The last part of each failed metric name of the run ("cp_max", ...).
 std::vector<std::string> failed_of_run(const CaseResult& cr, const RunMeasure& m,
                                        const std::vector<Verdict>& verdicts) {
@@ -124,6 +146,7 @@ std::string explain_run(const CaseResult& cr, const RunMeasure& m,
   if (has("cp_max") || has("zeta_max") || has("cp_l2_rel")) text += explain_kernel_width(cr, m);
   if (has("collapse_spread") || has("cp_max") || has("cp_l2_rel"))
     text += explain_self_similarity(cr, m);
+  if (has("force_")) text += explain_force(cr, m);
   return text;
 }
 
