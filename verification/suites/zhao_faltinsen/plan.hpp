@@ -32,9 +32,10 @@ struct PlannedStep {
   double dx = 0.0, delta_over_dx = 0.0;
 };
 
-// Resolves the options' defaults (the coarse variant: plan.toml's coarse dx; the acceptance: its
-// ladder); throws std::invalid_argument for an empty run_dir, a deadrise with no case or an
-// unknown preset.
+// Resolves the options' defaults from plan.toml (the coarse variant: [coarse]'s dx and deadrises;
+// the acceptance: [ladder]'s, or [fine_ladder]'s with fine_ladder, delta/dx, deadrises and
+// presets); throws std::invalid_argument for an empty run_dir, a deadrise with no case, an unknown
+// preset or the fine ladder asked of the coarse variant.
 Plan plan_suite(const ZhaoFaltinsenOptions& options);
 
 std::string mm_label(double dx);  // "6mm"
