@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -49,47 +50,51 @@ void run_case(CaseResult& cr, const Plan& plan, const ZhaoFaltinsenOptions& opt)
   }
 }
 
-// A narrowed run list judges only what it ran: the metrics of the cases and spacings left out are
-// dropped (and said so), not failed.
-void drop_metrics_not_run(SuiteResults& res) {
+// Drops the "(not computed)" verdicts that `unjudged` names (the metrics of runs a narrowed or
+// fine run list left out), not failing them, and says how many with `note`.
+void drop_unjudged(SuiteResults& res, const std::function<bool(const Verdict&)>& unjudged,
+                   const std::function<std::string(std::size_t)>& note) {
   std::size_t dropped = 0;
   std::vector<Verdict> kept;
   for (const Verdict& v : res.verdicts)
-    if (v.case_name == "(not computed)")
+    if (v.case_name == "(not computed)" && unjudged(v))
       ++dropped;
     else
       kept.push_back(v);
   res.verdicts = std::move(kept);
-  res.notes.push_back(
-      "Narrowed sweep (SLAMSPH_ZF_DEADRISES / SLAMSPH_ZF_RESOLUTIONS): " + std::to_string(dropped) +
-      " metrics of the cases and ladder steps not run (a ladder without its ratio-2 pair) are "
-      "not judged here.");
+  res.notes.push_back(note(dropped));
+}
+
+// A narrowed run list judges only what it ran.
+void drop_metrics_not_run(SuiteResults& res) {
+  drop_unjudged(
+      res, [](const Verdict&) { return true; },
+      [](std::size_t n) {
+        return "Narrowed sweep (SLAMSPH_ZF_DEADRISES / SLAMSPH_ZF_RESOLUTIONS): " +
+               std::to_string(n) +
+               " metrics of the cases and ladder steps not run (a ladder without its ratio-2 pair) "
+               "are not judged here.";
+      });
 }
 
 // The fine ladder judges its own deadrises: the acceptance metrics of the others (the metrics
-// file holds all four) are dropped with a note, not failed as not computed.
+// file holds all four).
 void drop_metrics_of_cases_not_planned(SuiteResults& res, const Plan& plan,
                                        const std::string& variant) {
-  std::size_t dropped = 0;
-  std::vector<Verdict> kept;
   std::string planned;
   for (const ZhaoFaltinsenCase* c : plan.cases) planned += (planned.empty() ? "" : ", ") + c->name;
-  for (const Verdict& v : res.verdicts) {
-    bool other_case = false;
+  const auto of_other_case = [&](const Verdict& v) {
     for (const ZhaoFaltinsenCase& c : zhao_faltinsen_cases()) {
       const std::string head = variant + "." + c.name + ".";
-      const bool planned_case = std::any_of(plan.cases.begin(), plan.cases.end(),
-                                            [&](const ZhaoFaltinsenCase* p) { return p == &c; });
-      other_case = other_case || (!planned_case && v.metric.compare(0, head.size(), head) == 0);
+      const bool is_planned = std::find(plan.cases.begin(), plan.cases.end(), &c) != plan.cases.end();
+      if (!is_planned && v.metric.compare(0, head.size(), head) == 0) return true;
     }
-    if (other_case && v.case_name == "(not computed)")
-      ++dropped;
-    else
-      kept.push_back(v);
-  }
-  res.verdicts = std::move(kept);
-  res.notes.push_back("The fine ladder judges " + planned + ": " + std::to_string(dropped) +
-                      " acceptance metrics of the other deadrises are not judged here.");
+    return false;
+  };
+  drop_unjudged(res, of_other_case, [&](std::size_t n) {
+    return "The fine ladder judges " + planned + ": " + std::to_string(n) +
+           " acceptance metrics of the other deadrises are not judged here.";
+  });
 }
 
 template <class T>
