@@ -14,3 +14,11 @@ target_include_directories(slamsph_solver PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(slamsph_solver
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX slamsph_tuning
   PRIVATE slamsph_warnings slamsph_toml fmt::fmt hdf5::hdf5)
+
+# The pair loops' per-particle sums (the force passes with L_i and the body load; the kernel
+# sums; the other gradient passes of scheme.cpp) may be reassociated, so that GCC vectorises them
+# as partial sums across a particle's neighbour list instead of one serial chain per sum: a
+# thesis step takes about 25 % less time (reports/performance.md). The order is fixed by the
+# binary, not by the thread count; the sums' last bits differ from the serial order's.
+set_source_files_properties(scheme.cpp scheme_forces.cpp scheme_forces_presets.cpp
+  PROPERTIES COMPILE_OPTIONS "-fassociative-math;-fno-signed-zeros")

@@ -24,6 +24,8 @@ struct KernelPair {
   std::uint32_t i, j;
   double rx, ry, r, w;
   double inv_r3;  // 1 / r^3 inside the support, 0 for the self pair and beyond (kUsesInvR3 terms)
+  double inside;  // 1 where inv_r3 is set, 0 where not (kUsesInvR3 terms): a factor, not a branch
+  double uxj, uyj;  // u_j in a pass with a kUsesNeighbourVelocity term, 0 otherwise
 };
 
 // A kernel-sum term that declares `static constexpr bool kUsesInvR3 = true` reads
@@ -33,6 +35,17 @@ template <class T, class = void>
 struct uses_inv_r3 : std::false_type {};
 template <class T>
 struct uses_inv_r3<T, std::void_t<decltype(T::kUsesInvR3)>> : std::bool_constant<T::kUsesInvR3> {};
+
+// A kernel-sum term that declares `static constexpr bool kUsesNeighbourVelocity = true` reads u_j
+// from the pair (uxj, uyj), which the pass gathers beside the positions: the term loop then reads
+// contiguous buffers and vectorises without gathers (GCC's emulated gathers made the vectorised
+// loop slower than the scalar one). In a pass without such a term they are 0. (The force pass
+// gains nothing from it: measured, reports/performance.md.)
+template <class T, class = void>
+struct uses_neighbour_velocity : std::false_type {};
+template <class T>
+struct uses_neighbour_velocity<T, std::void_t<decltype(T::kUsesNeighbourVelocity)>>
+    : std::bool_constant<T::kUsesNeighbourVelocity> {};
 
 // r_ij, 1 / |r_ij|^2, the (possibly corrected) kernel gradient grad_i W_ij and the plain one.
 struct GradientPair {
@@ -58,7 +71,7 @@ enum class Visit { All, FluidOnly };
 // clamps and selects of the kernels become vector blends, not the mispredicted branches they
 // are in scalar code); then the terms accumulate over the buffers.
 struct PairBuffers {
-  std::vector<double> rx, ry, r, w, inv_r3;
+  std::vector<double> rx, ry, r, w, inv_r3, inside, ux, uy;
   void reserve(std::size_t m) {
     if (rx.size() < m) {
       const std::size_t n = 2 * m;
@@ -67,6 +80,9 @@ struct PairBuffers {
       r.resize(n);
       w.resize(n);
       inv_r3.resize(n);
+      inside.resize(n);
+      ux.resize(n);
+      uy.resize(n);
     }
   }
 };
@@ -84,6 +100,9 @@ void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles&
   const double* __restrict y = P.y.data();
   const double w0 = kernel.W(0.0);
   constexpr bool kInvR3 = (uses_inv_r3<Terms>::value || ...);
+  constexpr bool kU = (uses_neighbour_velocity<Terms>::value || ...);
+  const double* __restrict vx = P.vx.data();
+  const double* __restrict vy = P.vy.data();
 #pragma omp parallel for schedule(static)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::uint32_t>(ii);
@@ -96,6 +115,9 @@ void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles&
     double* __restrict br = b.r.data();
     double* __restrict bw = b.w.data();
     double* __restrict bi3 = b.inv_r3.data();
+    double* __restrict bin = b.inside.data();
+    double* __restrict bux = b.ux.data();
+    double* __restrict buy = b.uy.data();
     const double xi = x[i], yi = y[i];
     const Kernel kernel_local = kernel;  // a local copy cannot alias the buffers
     // The gather of neighbour positions stays scalar (vector gathers are slow on this hardware,
@@ -103,6 +125,10 @@ void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles&
     for (std::size_t k = 0; k < m; ++k) {
       brx[k] = xi - x[nb[k]];
       bry[k] = yi - y[nb[k]];
+      if constexpr (kU) {
+        bux[k] = vx[nb[k]];
+        buy[k] = vy[nb[k]];
+      }
     }
     for (std::size_t k = 0; k < m; ++k) {
       const double rx = brx[k], ry = bry[k];
@@ -115,13 +141,15 @@ void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles&
         const double r = br[k];
         const bool inside = r > 0.0 && bw[k] > 0.0;
         bi3[k] = inside ? 1.0 / (inside ? r * r * r : 1.0) : 0.0;
+        bin[k] = inside ? 1.0 : 0.0;
       }
     }
     std::tuple<Terms...> terms{Terms(P, i, params)...};
-    const KernelPair self{i, i, 0.0, 0.0, 0.0, w0, 0.0};
+    const KernelPair self{i, i, 0.0, 0.0, 0.0, w0, 0.0, 0.0, P.vx[i], P.vy[i]};
     std::apply([&](auto&... t) { (t.pair(P, self), ...); }, terms);
     for (std::size_t k = 0; k < m; ++k) {
-      const KernelPair q{i, nb[k], brx[k], bry[k], br[k], bw[k], kInvR3 ? bi3[k] : 0.0};
+      const KernelPair q{i, nb[k], brx[k], bry[k], br[k], bw[k], kInvR3 ? bi3[k] : 0.0,
+                         kInvR3 ? bin[k] : 0.0, kU ? bux[k] : 0.0, kU ? buy[k] : 0.0};
       std::apply([&](auto&... t) { (t.pair(P, q), ...); }, terms);
     }
     std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);

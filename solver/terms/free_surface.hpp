@@ -13,12 +13,13 @@ namespace slamsph {
 
 struct VelocityAverage {
   static constexpr FieldSet kFields{Field::VelocityAverage};
+  static constexpr bool kUsesNeighbourVelocity = true;
   double ux, uy, dx = 0.0, dy = 0.0, w = 0.0;
   VelocityAverage(const Particles& P, std::uint32_t i, const SchemeParams&)
       : ux(P.vx[i]), uy(P.vy[i]) {}
-  void pair(const Particles& P, const KernelPair& q) {
-    dx += (ux - P.vx[q.j]) * q.w;
-    dy += (uy - P.vy[q.j]) * q.w;
+  void pair(const Particles&, const KernelPair& q) {
+    dx += (ux - q.uxj) * q.w;
+    dy += (uy - q.uyj) * q.w;
     w += q.w;
   }
   void store(Particles& P, std::uint32_t i) const {

@@ -14,8 +14,7 @@
 namespace slamsph {
 
 struct ParticleShifting {
-  double sx = 0.0, sy = 0.0, r_sum = 0.0, coefficient;
-  std::uint32_t n = 0;
+  double sx = 0.0, sy = 0.0, r_sum = 0.0, n = 0.0, coefficient;
   ParticleShifting(const Particles&, std::uint32_t, const SchemeParams& s)
       : coefficient(s.shifting_coefficient) {}
   static constexpr bool kUsesInvR3 = true;
@@ -23,19 +22,22 @@ struct ParticleShifting {
   void pair(const Particles&, const KernelPair& q) {
     // Self and coincident particles have no direction and list entries beyond the support add
     // none: inv_r3 is zero for them, and they are not counted in r0.
-    const bool inside = q.inv_r3 > 0.0;
+    // The count and r0's sum go by the pass's 0/1 factor: GCC compiles a select here as a branch,
+    // which the skin's entries (about 8 %, scattered) mispredict in a moving flow. Same sums.
     sx += q.rx * q.inv_r3;
     sy += q.ry * q.inv_r3;
-    r_sum += inside ? q.r : 0.0;
-    n += inside ? 1u : 0u;
+    r_sum += q.inside * q.r;
+    n += q.inside;
   }
   void store(Particles& P, std::uint32_t i) const {
-    if (P.phase[i] != static_cast<std::uint8_t>(Phase::Fluid) || n == 0) {
+    if (P.phase[i] != static_cast<std::uint8_t>(Phase::Fluid) || n == 0.0) {
       P.shift_x[i] = P.shift_y[i] = 0.0;
       return;
     }
     const double r0 = r_sum / n;
-    const double u_cff = std::hypot(P.du_x[i], P.du_y[i]);
+    // |delta u| by sqrt, not std::hypot: a velocity difference cannot overflow its square, and
+    // glibc's hypot was 11 % of the kernel-sum pass (reports/performance.md).
+    const double u_cff = std::sqrt(P.du_x[i] * P.du_x[i] + P.du_y[i] * P.du_y[i]);
     const double s = coefficient * r0 * r0 * u_cff;
     P.shift_x[i] = s * sx;
     P.shift_y[i] = s * sy;
