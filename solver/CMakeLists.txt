@@ -16,9 +16,11 @@ target_link_libraries(slamsph_solver
   PRIVATE slamsph_warnings slamsph_toml fmt::fmt hdf5::hdf5)
 
 # The pair loops' per-particle sums (the force passes with L_i and the body load; the kernel
-# sums; the other gradient passes of scheme.cpp) may be reassociated, so that GCC vectorises them
-# as partial sums across a particle's neighbour list instead of one serial chain per sum: a
-# thesis step takes about 25 % less time (reports/performance.md). The order is fixed by the
-# binary, not by the thread count; the sums' last bits differ from the serial order's.
-set_source_files_properties(scheme.cpp scheme_forces.cpp scheme_forces_presets.cpp
+# sums and the other gradient passes) may be reassociated, so that GCC vectorises them as partial
+# sums across a particle's neighbour list instead of one serial chain per sum: a thesis step takes
+# about a quarter less time (reports/performance.md). The order is fixed by the binary, not by the
+# thread count; the sums' last bits differ from the serial order's. These files hold the passes
+# and nothing else: the equation of state and the integration (equal to the last bit wherever
+# they are evaluated) are compiled without it.
+set_source_files_properties(scheme_passes.cpp scheme_forces.cpp scheme_forces_presets.cpp
   PROPERTIES COMPILE_OPTIONS "-fassociative-math;-fno-signed-zeros")

@@ -8,78 +8,12 @@
 
 #include "solver/pair_loops.hpp"
 #include "solver/scheme_variants.hpp"
-#include "solver/terms/delta_plus_shifting.hpp"
-#include "solver/terms/density_filter.hpp"
 #include "solver/terms/free_surface.hpp"
-#include "solver/terms/gradient_correction.hpp"
-#include "solver/terms/number_density.hpp"
-#include "solver/terms/particle_shifting.hpp"
-#include "solver/terms/renormalised_density_gradient.hpp"
 #include "solver/terms/viscous_penalty.hpp"
 
 namespace slamsph {
 
 namespace {
-
-// A kernel-sum pass of a term list: its loop, and the fields its terms declare.
-template <class List>
-struct SumPass;
-template <class... Terms>
-struct SumPass<std::tuple<Terms...>> {
-  static constexpr FieldSet fields = fields_of<Terms...>();
-  template <class K>
-  static void run(const K& kernel, const NeighbourList& list, Particles& P, const SchemeParams& s) {
-    kernel_sum_pass<K, SchemeParams, Terms...>(kernel, list, P, s);
-  }
-};
-
-// A term when `On`, nothing otherwise.
-template <bool On, class Term>
-using optional_term = std::conditional_t<On, std::tuple<Term>, std::tuple<>>;
-
-// The kernel sums with the optional terms dropped at compile time.
-template <bool Filter, bool Average, bool Shift>
-using KernelSumTerms = SumPass<decltype(std::tuple_cat(
-    std::declval<std::tuple<NumberDensity>>(), std::declval<optional_term<Filter, DensityFilter>>(),
-    std::declval<optional_term<Average, VelocityAverage>>(),
-    std::declval<optional_term<Shift, ParticleShifting>>()))>;
-
-template <class K, bool Average, bool Shift>
-void sums_variant(const Scheme& scheme, Particles& P, const NeighbourList& list, bool filter_now) {
-  static_assert(Average || !Shift, "shifting reads delta u");
-  const K kernel(scheme.config().h);
-  if (filter_now)
-    KernelSumTerms<true, Average, Shift>::run(kernel, list, P, scheme.config().params);
-  else
-    KernelSumTerms<false, Average, Shift>::run(kernel, list, P, scheme.config().params);
-}
-
-template <class K>
-using CorrectionPass = GradientPass<false, K, SchemeParams, std::tuple<GradientCorrection>,
-                                    std::tuple<GradientCorrection>>;
-
-template <class K>
-void correction_variant(const Scheme& scheme, Particles& P, const NeighbourList& list) {
-  CorrectionPass<K>::run(K(scheme.config().h), list, P, scheme.config().params);
-}
-
-// <grad rho>^L before the force pass (fluid particles; walls and body are not read).
-template <class K>
-using DensityGradientPass = GradientPass<false, K, SchemeParams, std::tuple<RenormalisedDensityGradient>,
-                                         std::tuple<>>;
-template <class K>
-void density_gradient_variant(const Scheme& scheme, Particles& P, const NeighbourList& list) {
-  DensityGradientPass<K>::run(K(scheme.config().h), list, P, scheme.config().params);
-}
-
-// The delta+ shift after the force pass; wall and body particles store zero.
-template <class K>
-using DeltaPlusShiftPass =
-    GradientPass<false, K, SchemeParams, std::tuple<DeltaPlusShifting>, std::tuple<DeltaPlusShifting>>;
-template <class K>
-void shift_variant(const Scheme& scheme, Particles& P, const NeighbourList& list) {
-  DeltaPlusShiftPass<K>::run(K(scheme.config().h), list, P, scheme.config().params);
-}
 
 // The force pass of the configuration's formulation.
 scheme_variants::ForcesChoice pick_forces(const SchemeConfig& c) {
@@ -91,43 +25,16 @@ scheme_variants::ForcesChoice pick_forces(const SchemeConfig& c) {
   return scheme_variants::thesis_forces(c);
 }
 
-// The kernel sums of a configuration and the fields they declare (with the density filter, the
-// fields of the filtering variant, a superset of the other).
-template <class K, bool Average, bool Shift>
-FieldSet sums_fields(const SchemeConfig& c) {
-  return c.density_filter ? KernelSumTerms<true, Average, Shift>::fields
-                          : KernelSumTerms<false, Average, Shift>::fields;
-}
-
 }  // namespace
 
 Scheme::Scheme(const SchemeConfig& config, const TaitEquationOfState& eos)
     : config_(config), eos_(eos), support_(support_factor(config.kernel) * config.h) {
-  const bool average = config.free_surface || config.shifting;
-  with_kernel(config.kernel, config.h, [&](auto kernel) {
-    using K = decltype(kernel);
-    if (config.shifting) {
-      sums_ = &sums_variant<K, true, true>;
-      fields_ = sums_fields<K, true, true>(config);
-    } else if (average) {
-      sums_ = &sums_variant<K, true, false>;
-      fields_ = sums_fields<K, true, false>(config);
-    } else {
-      sums_ = &sums_variant<K, false, false>;
-      fields_ = sums_fields<K, false, false>(config);
-    }
-    correction_ = &correction_variant<K>;
-    if (config.gradient_correction) fields_ |= CorrectionPass<K>::kFields;
-    if (config.renormalised_diffusion && config.params.density_diffusion > 0.0) {
-      density_gradient_ = &density_gradient_variant<K>;
-      fields_ |= DensityGradientPass<K>::kFields;
-    }
-    if (config.delta_plus_shifting) {
-      shift_ = &shift_variant<K>;
-      fields_ |= DeltaPlusShiftPass<K>::kFields;
-    }
-    return 0;
-  });
+  const scheme_variants::KernelPassesChoice passes = scheme_variants::kernel_passes(config);
+  sums_ = passes.sums;
+  correction_ = passes.correction;
+  density_gradient_ = passes.density_gradient;
+  shift_ = passes.shift;
+  fields_ = passes.fields;
   const scheme_variants::ForcesChoice forces = pick_forces(config);
   forces_ = forces.run;
   load_ = forces.load;

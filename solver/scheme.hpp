@@ -92,10 +92,8 @@ class Scheme {
   BodyLoad body_load(const Particles& P, const NeighbourList& list, double ref_x = 0.0,
                      double ref_y = 0.0) const;
 
- private:
-  using SumFn = void (*)(const Scheme&, Particles&, const NeighbourList&, bool);
-
  public:
+  using SumFn = void (*)(const Scheme&, Particles&, const NeighbourList&, bool);
   using PassFn = void (*)(const Scheme&, Particles&, const NeighbourList&);
   using LoadFn = BodyLoad (*)(const Scheme&, const Particles&, const NeighbourList&, double, double);
 

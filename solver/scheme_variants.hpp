@@ -56,6 +56,15 @@ ForcesChoice forces_choice() {
   }
 }
 
+// The kernel sums and the other gradient passes of a configuration, and the fields they declare
+// (scheme_passes.cpp).
+struct KernelPassesChoice {
+  Scheme::SumFn sums = nullptr;
+  Scheme::PassFn correction = nullptr, density_gradient = nullptr, shift = nullptr;
+  FieldSet fields;
+};
+KernelPassesChoice kernel_passes(const SchemeConfig& c);
+
 // The force passes of each formulation (scheme_forces*.cpp).
 ForcesChoice thesis_forces(const SchemeConfig& c);
 ForcesChoice riemann_forces(const SchemeConfig& c);
