@@ -1,5 +1,6 @@
 // The cell-linked list finds exactly the brute-force neighbours, whatever the particle layout.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <random>
@@ -104,4 +105,32 @@ TEST(NeighbourList, HoldsExactlyThePairsWithinItsRadius) {
     total += brute.size();
   }
   EXPECT_EQ(list.pairs(), total);
+}
+
+// Each thread compacts the lists of its share of the particles and copies them into place once
+// the offsets are known: the lists must be the same, entry for entry and in order, at any thread
+// count, also when one object is rebuilt with another count (its per-thread buffers reused).
+TEST(NeighbourList, IsTheSameAtAnyThreadCount) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Particles P;
+  for (int k = 0; k < 2000; ++k) P.add(u(rng), u(rng), 1000.0, Phase::Fluid);
+  const double radius = 0.05;
+  CellGrid g(Box{0, 0, 1, 1}, radius);
+  g.sort(P);
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  NeighbourList serial;
+  serial.build(P, g, radius);
+  NeighbourList rebuilt;
+  for (int threads : {3, 2, 1, 4}) {
+    omp_set_num_threads(threads);
+    rebuilt.build(P, g, radius);
+    ASSERT_EQ(rebuilt.pairs(), serial.pairs()) << threads << " threads";
+    for (std::uint32_t i = 0; i < P.size(); ++i)
+      ASSERT_TRUE(std::equal(serial.begin(i), serial.end(i), rebuilt.begin(i), rebuilt.end(i)))
+          << "particle " << i << ", " << threads << " threads";
+  }
+  omp_set_num_threads(before);
+  EXPECT_GT(serial.pairs(), 0u);
 }
