@@ -22,17 +22,14 @@ class NeighbourList {
   double radius() const { return radius_; }
   // Bytes the lists hold (capacities), for the memory per particle of bench_scheme.
   std::size_t bytes() const {
-    std::size_t chunk_entries = 0;
-    for (const auto& c : chunks_) chunk_entries += c.capacity();
     return offset_.capacity() * sizeof(std::uint64_t) +
-           (index_.capacity() + count_.capacity() + chunk_entries) * sizeof(std::uint32_t);
+           (index_.capacity() + count_.capacity()) * sizeof(std::uint32_t);
   }
 
  private:
   std::vector<std::uint64_t> offset_;
   std::vector<std::uint32_t> index_;
   std::vector<std::uint32_t> count_;
-  std::vector<std::vector<std::uint32_t>> chunks_;  // per-thread lists while building
   double radius_ = 0.0;
 };
 
