@@ -38,9 +38,9 @@ struct uses_inv_r3<T, std::void_t<decltype(T::kUsesInvR3)>> : std::bool_constant
 
 // A kernel-sum term that declares `static constexpr bool kUsesNeighbourVelocity = true` reads u_j
 // from the pair (uxj, uyj), which the pass gathers beside the positions: the term loop then reads
-// contiguous buffers and vectorises without gathers (GCC's emulated gathers made the vectorised
-// loop slower than the scalar one). In a pass without such a term they are 0. (The force pass
-// gains nothing from it: measured, reports/performance.md.)
+// contiguous buffers and vectorises without gathers (with GCC's emulated gathers the vectorised
+// loop was no faster than the scalar one). In a pass without such a term they are 0. (The force
+// pass gains nothing from it: measured, reports/performance.md.)
 template <class T, class = void>
 struct uses_neighbour_velocity : std::false_type {};
 template <class T>
