@@ -107,9 +107,9 @@ TEST(NeighbourList, HoldsExactlyThePairsWithinItsRadius) {
   EXPECT_EQ(list.pairs(), total);
 }
 
-// Each thread compacts the lists of its share of the particles and copies them into place once
-// the offsets are known: the lists must be the same, entry for entry and in order, at any thread
-// count, also when one object is rebuilt with another count (its per-thread buffers reused).
+// The build splits the particles among the threads (each counts, then fills, its share's lists):
+// the lists must be the same, entry for entry and in order, at any thread count, also when one
+// object is rebuilt with another count.
 TEST(NeighbourList, IsTheSameAtAnyThreadCount) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
