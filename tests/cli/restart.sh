@@ -25,6 +25,17 @@ wait_for_checkpoint() {
   done
   fail "no checkpoint in $1"
 }
+# Waits until the running file holds a series row the checkpoint does not.
+wait_for_row_beyond_checkpoint() {
+  for _ in $(seq 1 1200); do
+    local n kept
+    n=$(rows "$1") kept=$(attr "$1" /checkpoint/series_rows)
+    [ -n "$n" ] && [ -n "$kept" ] && [ "$n" -gt "$kept" ] && return 0
+    kill -0 "$2" 2>/dev/null || fail "the run ended with no row beyond its checkpoint"
+    sleep 0.02
+  done
+  fail "no row beyond the checkpoint in $1"
+}
 # scripts/compare_series.sh also fails on datasets of different lengths (a restart that wrote
 # more or fewer rows), which h5diff alone lets pass.
 compare_group="$(cd "$(dirname "$0")/../.." && pwd)/scripts/compare_series.sh"
@@ -57,6 +68,9 @@ check_scene() {
     "$slamsph" run "$@" "${checkpoints[@]}" --quiet --threads 2 --out "$out" >"$out.log" 2>&1 &
     local pid=$!
     wait_for_checkpoint "$f" "$pid"
+    # kill -9 must leave rows beyond the checkpoint for the restart to cut back: wait for one
+    # (killing at once had, about one time in thirty, found no row written since the checkpoint).
+    [ "$sig" = KILL ] && wait_for_row_beyond_checkpoint "$f" "$pid"
     kill -s "$sig" "$pid"
     wait "$pid" 2>/dev/null
     local rc=$? before
