@@ -53,8 +53,11 @@ src, out, version, lb, la = sys.argv[1:]
 runs = json.load(open(src))["benchmarks"]
 def ns(b):  # per_pair_per_core is in seconds (an inverted rate)
     return b["per_pair_per_core"] * 1e9
+def threads(b):  # BM_PresetStep/<preset>/<threads>; the others BM_<pass>/<threads>[/<dx>]
+    parts = b["name"].split("/")
+    return int(parts[2] if parts[0] == "BM_PresetStep" else parts[1])
 def cpu_ns(b):  # the main thread's CPU time per pair: a per-core figure on 1 thread only
-    return f'{b["cpu_time"] * 1e6 / b["pairs"]:.2f}' if int(b["name"].split("/")[1]) == 1 else ""
+    return f'{b["cpu_time"] * 1e6 / b["pairs"]:.2f}' if threads(b) == 1 else ""
 tail = {"code_version": version, "load_before": lb, "load_after": la}
 with open(f"{out}/performance_scaling.csv", "w", newline="") as f:
     cols = ["threads", "dx_mm", "particles", "pairs", "neighbours", "step_ms", "cpu_ms",
@@ -83,7 +86,9 @@ with open(f"{out}/performance_passes.csv", "w", newline="") as f:
         name = parts[0].removeprefix("BM_")
         if name == "FullStep" and parts[2] != "100":
             continue
-        w.writerow({"pass": name, "threads": int(parts[1]), "particles": int(b["particles"]),
+        if name == "PresetStep":  # one row per preset: PresetStep:thesis, :riemann, :delta_plus
+            name += ":" + b.get("label", parts[1])
+        w.writerow({"pass": name, "threads": threads(b), "particles": int(b["particles"]),
                     "ms": f'{b["real_time"]:.3f}', "cpu_ms": f'{b["cpu_time"]:.3f}',
                     "ns_per_pair_per_core": f"{ns(b):.2f}", "cpu_ns_per_pair": cpu_ns(b), **tail})
 EOF
