@@ -13,6 +13,7 @@
 #include <memory>
 #include <utility>
 
+#include "solver/neighbour_gather.hpp"
 #include "solver/particle_columns.hpp"
 #include "solver/scene.hpp"
 #include "solver/simulation.hpp"
@@ -66,13 +67,19 @@ double capacity_bytes(const std::vector<T>& v) {
   return static_cast<double>(v.capacity() * sizeof(T));
 }
 
-// Bytes of every particle array (solver/particle_columns.hpp, capacities), of the neighbour lists
-// and of the cell table.
+// Bytes of every particle array (solver/particle_columns.hpp, capacities), of the neighbour lists,
+// of the cell table and of the pair loops' packed neighbour records (this thread's).
 double state_bytes(const Simulation& sim) {
   const Particles& P = sim.particles();
   double b = 0.0;
   for_each_particle_column([&](const auto& c) { b += capacity_bytes(P.*c.member); });
-  return b + static_cast<double>(sim.neighbours().bytes() + sim.grid().bytes());
+  // (Sizes, not capacities: the records are shared by every tank the benchmarks step, and a run
+  // of one simulation holds them at its own size.)
+  const NeighbourRecords& r = neighbour_records();
+  b += static_cast<double>(r.motion.size() * sizeof(MotionRecord) +
+                           r.pressure.size() * sizeof(PressureRecord));
+  return b +
+         static_cast<double>(sim.neighbours().bytes() + sim.grid().bytes());
 }
 
 void set_pair_counters(benchmark::State& state, const Simulation& sim, int threads) {

@@ -13,6 +13,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "solver/neighbour_gather.hpp"
 #include "solver/neighbour_list.hpp"
 #include "solver/particles.hpp"
 
@@ -37,10 +38,10 @@ template <class T>
 struct uses_inv_r3<T, std::void_t<decltype(T::kUsesInvR3)>> : std::bool_constant<T::kUsesInvR3> {};
 
 // A kernel-sum term that declares `static constexpr bool kUsesNeighbourVelocity = true` reads u_j
-// from the pair (uxj, uyj), which the pass gathers beside the positions: the term loop then reads
-// contiguous buffers and vectorises without gathers (with GCC's emulated gathers the vectorised
-// loop was no faster than the scalar one). In a pass without such a term they are 0. (The force
-// pass gains nothing from it: measured, reports/performance.md.)
+// from the pair (uxj, uyj), which the pass gathers beside the positions (neighbour_gather.hpp):
+// the term loop then reads contiguous buffers and vectorises without gathers. In a pass without
+// such a term they are 0. The gradient passes always gather u_j, V_j and p_j / psi_j^2: every
+// gradient term reads V_j, and u_j comes with r_j from the same record.
 template <class T, class = void>
 struct uses_neighbour_velocity : std::false_type {};
 template <class T>
@@ -53,6 +54,9 @@ struct GradientPair {
   double rx, ry, inv_r2, gx, gy;
   double wx, wy;  // uncorrected grad_i W_ij (antisymmetric in i, j)
   double w;       // W(r_ij) in a pass with a kUsesKernelValue term, 0 otherwise
+  // What every gradient pass reads of j, from the packed records (neighbour_gather.hpp): u_j,
+  // V_j and p_j / psi_j^2, the same values as P.vx[j], P.vy[j], P.volume[j], P.p_over_psi2[j].
+  double uxj, uyj, vj, pj;
 };
 
 // A gradient term that declares `static constexpr bool kUsesKernelValue = true` reads
@@ -71,10 +75,12 @@ enum class Visit { All, FluidOnly };
 // clamps and selects of the kernels become vector blends, not the mispredicted branches they
 // are in scalar code); then the terms accumulate over the buffers.
 struct PairBuffers {
-  std::vector<double> rx, ry, r, w, inv_r3, inside, ux, uy;
+  std::vector<double> rx, ry, r, w, inv_r3, inside, ux, uy, v, pq;
   void reserve(std::size_t m) {
     if (rx.size() < m) {
       const std::size_t n = 2 * m;
+      v.resize(n);
+      pq.resize(n);
       rx.resize(n);
       ry.resize(n);
       r.resize(n);
@@ -96,13 +102,12 @@ template <class Kernel, class Params, class... Terms>
 void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles& P,
                      const Params& params) {
   const auto n = static_cast<std::int64_t>(P.size());
-  const double* __restrict x = P.x.data();
-  const double* __restrict y = P.y.data();
   const double w0 = kernel.W(0.0);
   constexpr bool kInvR3 = (uses_inv_r3<Terms>::value || ...);
   constexpr bool kU = (uses_neighbour_velocity<Terms>::value || ...);
-  const double* __restrict vx = P.vx.data();
-  const double* __restrict vy = P.vy.data();
+  NeighbourRecords& records = neighbour_records();
+  records.pack_motion(P);
+  const MotionRecord* rec = records.motion.data();
 #pragma omp parallel for schedule(static)
   for (std::int64_t ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::uint32_t>(ii);
@@ -118,18 +123,10 @@ void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles&
     double* __restrict bin = b.inside.data();
     double* __restrict bux = b.ux.data();
     double* __restrict buy = b.uy.data();
-    const double xi = x[i], yi = y[i];
+    const double xi = P.x[i], yi = P.y[i];
     const Kernel kernel_local = kernel;  // a local copy cannot alias the buffers
-    // The gather of neighbour positions stays scalar (vector gathers are slow on this hardware,
-    // and GCC does not emit them); the arithmetic then runs on contiguous buffers.
-    for (std::size_t k = 0; k < m; ++k) {
-      brx[k] = xi - x[nb[k]];
-      bry[k] = yi - y[nb[k]];
-      if constexpr (kU) {
-        bux[k] = vx[nb[k]];
-        buy[k] = vy[nb[k]];
-      }
-    }
+    // The gather (from packed records), then the arithmetic on contiguous buffers.
+    gather_motion<kU>(rec, nb, m, xi, yi, brx, bry, bux, buy);
     for (std::size_t k = 0; k < m; ++k) {
       const double rx = brx[k], ry = bry[k];
       const double r = std::sqrt(rx * rx + ry * ry);
@@ -177,11 +174,11 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
 
   // The terms of particle i over the neighbours nb[0..m) (its list, or a part of it). Ps is
   // const Particles where nothing is stored (no CorrectionTerm).
+  // `records` must hold P's motion and pressure records (pack() below).
   template <class Ps, class... T>
   static inline void sum(const Kernel& kernel, const std::uint32_t* __restrict nb, std::size_t m,
-                         Ps& P, std::uint32_t i, const Params& params, std::tuple<T...>& terms) {
-    const double* __restrict x = P.x.data();
-    const double* __restrict y = P.y.data();
+                         Ps& P, std::uint32_t i, const Params& params, const NeighbourRecords& records,
+                         std::tuple<T...>& terms) {
     PairBuffers& b = pair_buffers();
     b.reserve(m);
     double* __restrict brx = b.rx.data();
@@ -189,14 +186,16 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
     double* __restrict bf = b.r.data();    // F(r_ij)
     double* __restrict binv = b.w.data();  // 1 / r_ij^2
     double* __restrict bw = b.inv_r3.data();  // W(r_ij), kUsesKernelValue terms only
+    double* __restrict bux = b.ux.data();
+    double* __restrict buy = b.uy.data();
+    double* __restrict bv = b.v.data();
+    double* __restrict bp = b.pq.data();
     constexpr bool kW = (uses_kernel_value<T>::value || ...);
     (void)bw;
-    const double xi = x[i], yi = y[i];
+    const double xi = P.x[i], yi = P.y[i];
     const Kernel kernel_local = kernel;  // a local copy cannot alias the buffers
-    for (std::size_t k = 0; k < m; ++k) {
-      brx[k] = xi - x[nb[k]];
-      bry[k] = yi - y[nb[k]];
-    }
+    gather_motion<true>(records.motion.data(), nb, m, xi, yi, brx, bry, bux, buy);
+    gather_pressure(records.pressure.data(), nb, m, bv, bp);
     for (std::size_t k = 0; k < m; ++k) {
       const double rx = brx[k], ry = bry[k];
       const double r2 = rx * rx + ry * ry;
@@ -214,7 +213,8 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
       CorrectionTerm c(P, i, params);
       for (std::size_t k = 0; k < m; ++k) {
         const double wx = bf[k] * brx[k], wy = bf[k] * bry[k];
-        c.pair(P, GradientPair{i, nb[k], brx[k], bry[k], binv[k], wx, wy, wx, wy, 0.0});
+        c.pair(P, GradientPair{i, nb[k], brx[k], bry[k], binv[k], wx, wy, wx, wy, 0.0, bux[k],
+                               buy[k], bv[k], bp[k]});
       }
       c.store(P, i);
     }
@@ -233,13 +233,23 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
         gx = l00 * wx + l01 * wy;
         gy = l10 * wx + l11 * wy;
       }
-      const GradientPair q{i, nb[k], rx, ry, binv[k], gx, gy, wx, wy, kW ? bw[k] : 0.0};
+      const GradientPair q{i,  nb[k], rx,     ry,     binv[k], gx,    gy,
+                           wx, wy,    kW ? bw[k] : 0.0, bux[k], buy[k], bv[k], bp[k]};
       std::apply([&](auto&... t) { (t.pair(P, q), ...); }, terms);
     }
   }
 
+  // Packs the records sum() reads: once per pass, before its loop.
+  static const NeighbourRecords& pack(const Particles& P) {
+    NeighbourRecords& records = neighbour_records();
+    records.pack_motion(P);
+    records.pack_pressure(P);
+    return records;
+  }
+
   static void run(const Kernel& kernel, const NeighbourList& list, Particles& P,
                   const Params& params) {
+    const NeighbourRecords& records = pack(P);
     const auto n = static_cast<std::int64_t>(P.size());
 #pragma omp parallel for schedule(static)
     for (std::int64_t ii = 0; ii < n; ++ii) {
@@ -248,12 +258,12 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
       const auto m = static_cast<std::size_t>(list.end(i) - nb);
       if (P.phase[i] == static_cast<std::uint8_t>(Phase::Fluid)) {
         std::tuple<FT...> terms{FT(P, i, params)...};
-        sum(kernel, nb, m, P, i, params, terms);
+        sum(kernel, nb, m, P, i, params, records, terms);
         std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
       } else if constexpr (sizeof...(WT) > 0 || kComputesL) {
         // (A pass with nothing to compute for walls and the body does not visit them.)
         std::tuple<WT...> terms{WT(P, i, params)...};
-        sum(kernel, nb, m, P, i, params, terms);
+        sum(kernel, nb, m, P, i, params, records, terms);
         std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
       }
     }

@@ -63,6 +63,7 @@ BodyLoad body_load_pass(const Kernel& kernel, const NeighbourList& list, const P
   const std::vector<std::uint32_t> near = fluid_next_to_solid(list, P);
   double fx = 0.0, fy = 0.0, tz = 0.0;
   const auto n = static_cast<std::int64_t>(near.size());
+  const NeighbourRecords& records = Pass::pack(P);
 #pragma omp parallel for reduction(+ : fx, fy, tz) schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t i = near[k];
@@ -71,7 +72,7 @@ BodyLoad body_load_pass(const Kernel& kernel, const NeighbourList& list, const P
     for (const std::uint32_t* it = list.begin(i); it != list.end(i); ++it)
       if (P.phase[*it] == solid) solids.push_back(*it);
     std::tuple<SolidShare<MomentumTerm>> terms{SolidShare<MomentumTerm>(P, i, params)};
-    Pass::sum(kernel, solids.data(), solids.size(), P, i, params, terms);
+    Pass::sum(kernel, solids.data(), solids.size(), P, i, params, records, terms);
     const SolidShare<MomentumTerm>& s = std::get<0>(terms);
     const double m = P.rho[i] / P.psi[i];
     const double ax = s.momentum.rate(P, i, s.momentum.px, s.momentum.vx);

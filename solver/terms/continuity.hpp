@@ -10,8 +10,8 @@ namespace slamsph {
 struct Continuity {
   double ux, uy, div = 0.0;
   Continuity(const Particles& P, std::uint32_t i, const SchemeParams&) : ux(P.vx[i]), uy(P.vy[i]) {}
-  void pair(const Particles& P, const GradientPair& q) {
-    div += ((ux - P.vx[q.j]) * q.gx + (uy - P.vy[q.j]) * q.gy) * P.volume[q.j];
+  void pair(const Particles&, const GradientPair& q) {
+    div += ((ux - q.uxj) * q.gx + (uy - q.uyj) * q.gy) * q.vj;
   }
   void store(Particles& P, std::uint32_t i) const { P.drho[i] = P.rho[i] * div; }
 };

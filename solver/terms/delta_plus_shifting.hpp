@@ -30,8 +30,8 @@ struct DeltaPlusShifting {
   double sx = 0.0, sy = 0.0, nx = 0.0, ny = 0.0, m00 = 0.0, m01 = 0.0, m10 = 0.0, m11 = 0.0;
   DeltaPlusShifting(const Particles&, std::uint32_t, const SchemeParams& s)
       : inv_w_dx(1.0 / s.kernel_at_dx), coefficient(s.delta_plus_shift) {}
-  void pair(const Particles& P, const GradientPair& q) {
-    const double v = P.volume[q.j];
+  void pair(const Particles&, const GradientPair& q) {
+    const double v = q.vj;
     const double ratio = q.w * inv_w_dx, ratio2 = ratio * ratio;
     const double f = (1.0 + kR * ratio2 * ratio2) * v;  // n = 4
     sx += f * q.wx;

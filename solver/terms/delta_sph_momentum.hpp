@@ -28,10 +28,10 @@ struct DeltaSphMomentum {
   };
   PairSums pair_sums(const Particles& P, const GradientPair& q) const {
     PairSums c;
-    const double f = (p + P.p[q.j]) * P.volume[q.j];
+    const double f = (p + P.p[q.j]) * q.vj;
     c.px = f * q.wx;
     c.py = f * q.wy;
-    const ViscousPair v = viscous_pair(ux, uy, P, q);
+    const ViscousPair v = viscous_pair(ux, uy, q);
     c.vx = v.x;
     c.vy = v.y;
     return c;

@@ -23,7 +23,7 @@ struct DensityDiffusion {
     // r_ji . grad_i W_ij = -r_ij . grad_i W_ij (plain gradient: the term stays symmetric in i, j).
     const double fluid = P.phase[q.j] == static_cast<std::uint8_t>(Phase::Fluid) ? 1.0 : 0.0;
     sum -= fluid * 2.0 * (P.rho[q.j] - rho_i) * (q.rx * q.wx + q.ry * q.wy) * q.inv_r2 *
-           P.volume[q.j];
+           q.vj;
   }
   // After Continuity in the pass: it adds to the rate that Continuity stored.
   void store(Particles& P, std::uint32_t i) const { P.drho[i] += coefficient * sum; }

@@ -20,8 +20,8 @@ struct GradientCorrection {
   static constexpr FieldSet kFields{Field::GradientCorrection};
   double m00 = 0.0, m01 = 0.0, m10 = 0.0, m11 = 0.0;
   GradientCorrection(const Particles&, std::uint32_t, const SchemeParams&) {}
-  void pair(const Particles& P, const GradientPair& q) {
-    const double v = P.volume[q.j];
+  void pair(const Particles&, const GradientPair& q) {
+    const double v = q.vj;
     // r_j - r_i = -r_ij
     m00 -= v * q.gx * q.rx;
     m01 -= v * q.gx * q.ry;

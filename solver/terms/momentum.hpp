@@ -33,9 +33,9 @@ struct Momentum {
   struct PairSums {
     double px = 0.0, py = 0.0, vx = 0.0, vy = 0.0;
   };
-  PairSums pair_sums(const Particles& P, const GradientPair& q) const {
+  PairSums pair_sums(const Particles&, const GradientPair& q) const {
     PairSums c;
-    const double pij = pi_term + P.p_over_psi2[q.j];
+    const double pij = pi_term + q.pj;
     if constexpr (CorrectedPressure) {
       c.px = pij * q.gx;
       c.py = pij * q.gy;
@@ -44,7 +44,7 @@ struct Momentum {
       c.py = pij * q.wy;
     }
     if constexpr (Viscous) {
-      const ViscousPair v = viscous_pair(ux, uy, P, q);
+      const ViscousPair v = viscous_pair(ux, uy, q);
       c.vx = v.x;
       c.vy = v.y;
     }

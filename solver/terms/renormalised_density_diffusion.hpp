@@ -29,7 +29,7 @@ struct RenormalisedDensityDiffusion {
     // r_ji . grad_i W_ij = -r_ij . grad_i W_ij (plain gradient, as the Molteni-Colagrossi term).
     const double first = -2.0 * (P.rho[q.j] - rho_i) * (q.rx * q.wx + q.ry * q.wy) * q.inv_r2;
     const double second = (gx_i + P.grad_rho_x[q.j]) * q.wx + (gy_i + P.grad_rho_y[q.j]) * q.wy;
-    sum += (first - second) * P.volume[q.j];
+    sum += (first - second) * q.vj;
   }
   // After the continuity term in the pass: it adds to the rate that term stored.
   void store(Particles& P, std::uint32_t i) const { P.drho[i] += coefficient * sum; }

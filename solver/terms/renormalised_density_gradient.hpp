@@ -24,7 +24,7 @@ struct RenormalisedDensityGradient {
       : rho_i(P.rho[i]) {}
   void pair(const Particles& P, const GradientPair& q) {
     if (P.phase[q.j] != static_cast<std::uint8_t>(Phase::Fluid)) return;
-    const double v = P.volume[q.j];
+    const double v = q.vj;
     m00 -= v * q.wx * q.rx;  // r_j - r_i = -r_ij
     m01 -= v * q.wx * q.ry;
     m10 -= v * q.wy * q.rx;

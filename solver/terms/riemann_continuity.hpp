@@ -37,8 +37,8 @@ struct RiemannContinuity {
     // g = 0 (off) leaves p - 0 = p: the unbalanced jump bit for bit.
     const double p_left = p - rho_bar * g * q.ry;
     const double jump = riemann_star(0.0, 0.0, p_left, P.p[j], rho_bar, c0, 0.0).u_star_jump;
-    const double sx = 0.5 * (ux + P.vx[j]) + jump * nx, sy = 0.5 * (uy + P.vy[j]) + jump * ny;
-    div += 2.0 * ((ux - sx) * q.gx + (uy - sy) * q.gy) * P.volume[j];
+    const double sx = 0.5 * (ux + q.uxj) + jump * nx, sy = 0.5 * (uy + q.uyj) + jump * ny;
+    div += 2.0 * ((ux - sx) * q.gx + (uy - sy) * q.gy) * q.vj;
   }
   void store(Particles& P, std::uint32_t i) const { P.drho[i] = rho * div; }
 };

@@ -32,16 +32,16 @@ struct RiemannMomentum {
     const std::uint32_t j = q.j;
     const double inv_r = std::sqrt(q.inv_r2);
     const double nx = -q.rx * inv_r, ny = -q.ry * inv_r;
-    const double u_left = ux * nx + uy * ny, u_right = P.vx[j] * nx + P.vy[j] * ny;
+    const double u_left = ux * nx + uy * ny, u_right = q.uxj * nx + q.uyj * ny;
     return riemann_star(u_left, u_right, p, P.p[j], 0.5 * (rho + P.rho[j]), c0, eta).p_star;
   }
   PairSums pair_sums(const Particles& P, const GradientPair& q) const {
     PairSums c;
-    const double f = 2.0 * pair_pressure(P, q) * P.volume[q.j];
+    const double f = 2.0 * pair_pressure(P, q) * q.vj;
     c.px = f * q.wx;
     c.py = f * q.wy;
     if constexpr (Viscous) {
-      const ViscousPair v = viscous_pair(ux, uy, P, q);
+      const ViscousPair v = viscous_pair(ux, uy, q);
       c.vx = v.x;
       c.vy = v.y;
     }

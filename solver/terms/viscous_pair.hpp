@@ -13,8 +13,8 @@ struct ViscousPair {
   double x, y;
 };
 
-inline ViscousPair viscous_pair(double ux, double uy, const Particles& P, const GradientPair& q) {
-  const double Pi = ((ux - P.vx[q.j]) * q.rx + (uy - P.vy[q.j]) * q.ry) * q.inv_r2 * P.volume[q.j];
+inline ViscousPair viscous_pair(double ux, double uy, const GradientPair& q) {
+  const double Pi = ((ux - q.uxj) * q.rx + (uy - q.uyj) * q.ry) * q.inv_r2 * q.vj;
   return {Pi * q.gx, Pi * q.gy};
 }
 
