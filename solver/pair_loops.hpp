@@ -7,6 +7,7 @@
 //                                                      in kernel sums and excluded in gradients)
 //   void store(Particles&, uint32 i) const             write the result
 // No term writes to particle j, so the loops run in parallel without races.
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <tuple>
@@ -66,6 +67,20 @@ struct uses_kernel_value : std::false_type {};
 template <class T>
 struct uses_kernel_value<T, std::void_t<decltype(T::kUsesKernelValue)>>
     : std::bool_constant<T::kUsesKernelValue> {};
+
+// A gradient term whose pair() branches on the neighbour (a phase test with an early return)
+// declares `static constexpr bool kBranchesPerPair = true`. A pass with such a term runs its term
+// loop scalar, and then reads u_j, V_j and p_j / psi_j^2 straight from the particle arrays, as
+// cheap there as anywhere; the other passes vectorise their term loops and gather these values
+// from packed records first (neighbour_gather.hpp), which costs about 2 cycles per list entry and
+// saves the vector loop's own gathers. Either way the pair holds the same values. (Measured on the
+// delta_plus preset, whose renormalised density terms branch: with records in every pass a step
+// took 1.09 times as long as before; reports/performance.md.)
+template <class T, class = void>
+struct branches_per_pair : std::false_type {};
+template <class T>
+struct branches_per_pair<T, std::void_t<decltype(T::kBranchesPerPair)>>
+    : std::bool_constant<T::kBranchesPerPair> {};
 
 // Which particles a pass visits.
 enum class Visit { All, FluidOnly };
@@ -167,14 +182,18 @@ template <bool Corrected, class Kernel, class Params, class... FT, class... WT, 
 struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT...>,
                     CorrectionTerm> {
   static constexpr bool kComputesL = Corrected && !std::is_void_v<CorrectionTerm>;
+  // Whether the loops of these terms (and the correction term's) read the packed records.
+  template <class... T>
+  static constexpr bool kRecords =
+      !(branches_per_pair<T>::value || ... || branches_per_pair<CorrectionTerm>::value);
   // What the pass's terms declare, and L_i wherever the gradient is corrected.
   static constexpr FieldSet kFields =
       fields_of<FT..., WT..., CorrectionTerm>() |
       (Corrected ? FieldSet{Field::GradientCorrection} : FieldSet{});
 
   // The terms of particle i over the neighbours nb[0..m) (its list, or a part of it). Ps is
-  // const Particles where nothing is stored (no CorrectionTerm).
-  // `records` must hold P's motion and pressure records (pack() below).
+  // const Particles where nothing is stored (no CorrectionTerm). `records` holds P's packed
+  // records where kRecords<T...> (pack() below).
   template <class Ps, class... T>
   static inline void sum(const Kernel& kernel, const std::uint32_t* __restrict nb, std::size_t m,
                          Ps& P, std::uint32_t i, const Params& params, const NeighbourRecords& records,
@@ -191,11 +210,28 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
     double* __restrict bv = b.v.data();
     double* __restrict bp = b.pq.data();
     constexpr bool kW = (uses_kernel_value<T>::value || ...);
+    constexpr bool kR = kRecords<T...>;
     (void)bw;
     const double xi = P.x[i], yi = P.y[i];
     const Kernel kernel_local = kernel;  // a local copy cannot alias the buffers
-    gather_motion<true>(records.motion.data(), nb, m, xi, yi, brx, bry, bux, buy);
-    gather_pressure(records.pressure.data(), nb, m, bv, bp);
+    if constexpr (kR) {
+      gather_motion<true>(records.motion.data(), nb, m, xi, yi, brx, bry, bux, buy);
+      gather_pressure(records.pressure.data(), nb, m, bv, bp);
+    } else {
+      for (std::size_t k = 0; k < m; ++k) {
+        brx[k] = xi - P.x[nb[k]];
+        bry[k] = yi - P.y[nb[k]];
+      }
+    }
+    // u_j, V_j, p_j / psi_j^2 of list entry k: from the buffers, or from the arrays.
+    auto neighbour = [&](std::size_t k) {
+      if constexpr (kR) {
+        return std::array<double, 4>{bux[k], buy[k], bv[k], bp[k]};
+      } else {
+        const std::uint32_t j = nb[k];
+        return std::array<double, 4>{P.vx[j], P.vy[j], P.volume[j], P.p_over_psi2[j]};
+      }
+    };
     for (std::size_t k = 0; k < m; ++k) {
       const double rx = brx[k], ry = bry[k];
       const double r2 = rx * rx + ry * ry;
@@ -213,8 +249,9 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
       CorrectionTerm c(P, i, params);
       for (std::size_t k = 0; k < m; ++k) {
         const double wx = bf[k] * brx[k], wy = bf[k] * bry[k];
-        c.pair(P, GradientPair{i, nb[k], brx[k], bry[k], binv[k], wx, wy, wx, wy, 0.0, bux[k],
-                               buy[k], bv[k], bp[k]});
+        const auto u = neighbour(k);
+        c.pair(P, GradientPair{i, nb[k], brx[k], bry[k], binv[k], wx, wy, wx, wy, 0.0, u[0], u[1],
+                               u[2], u[3]});
       }
       c.store(P, i);
     }
@@ -233,23 +270,32 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
         gx = l00 * wx + l01 * wy;
         gy = l10 * wx + l11 * wy;
       }
-      const GradientPair q{i,  nb[k], rx,     ry,     binv[k], gx,    gy,
-                           wx, wy,    kW ? bw[k] : 0.0, bux[k], buy[k], bv[k], bp[k]};
+      const auto u = neighbour(k);
+      const GradientPair q{i,  nb[k], rx, ry, binv[k], gx, gy, wx, wy, kW ? bw[k] : 0.0,
+                           u[0], u[1], u[2], u[3]};
       std::apply([&](auto&... t) { (t.pair(P, q), ...); }, terms);
     }
   }
 
-  // Packs the records sum() reads: once per pass, before its loop.
+  // Packs the records that sum() over the terms T... reads, once per pass, before its loop.
+  template <class... T>
   static const NeighbourRecords& pack(const Particles& P) {
     NeighbourRecords& records = neighbour_records();
-    records.pack_motion(P);
-    records.pack_pressure(P);
+    if constexpr (kRecords<T...>) {
+      records.pack_motion(P);
+      records.pack_pressure(P);
+    }
     return records;
   }
 
   static void run(const Kernel& kernel, const NeighbourList& list, Particles& P,
                   const Params& params) {
-    const NeighbourRecords& records = pack(P);
+    constexpr bool kVisitsWalls = sizeof...(WT) > 0 || kComputesL;
+    if constexpr (kRecords<FT...> || (kVisitsWalls && kRecords<WT...>)) {
+      neighbour_records().pack_motion(P);
+      neighbour_records().pack_pressure(P);
+    }
+    const NeighbourRecords& records = neighbour_records();
     const auto n = static_cast<std::int64_t>(P.size());
 #pragma omp parallel for schedule(static)
     for (std::int64_t ii = 0; ii < n; ++ii) {
@@ -260,7 +306,7 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
         std::tuple<FT...> terms{FT(P, i, params)...};
         sum(kernel, nb, m, P, i, params, records, terms);
         std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
-      } else if constexpr (sizeof...(WT) > 0 || kComputesL) {
+      } else if constexpr (kVisitsWalls) {
         // (A pass with nothing to compute for walls and the body does not visit them.)
         std::tuple<WT...> terms{WT(P, i, params)...};
         sum(kernel, nb, m, P, i, params, records, terms);

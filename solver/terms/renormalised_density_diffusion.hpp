@@ -19,6 +19,7 @@
 namespace slamsph {
 
 struct RenormalisedDensityDiffusion {
+  static constexpr bool kBranchesPerPair = true;  // walls and the body take no part
   static constexpr FieldSet kFields{Field::DensityGradient};
   double rho_i, gx_i, gy_i, coefficient, sum = 0.0;
   RenormalisedDensityDiffusion(const Particles& P, std::uint32_t i, const SchemeParams& s)

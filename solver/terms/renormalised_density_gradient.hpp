@@ -19,6 +19,7 @@ namespace slamsph {
 
 struct RenormalisedDensityGradient {
   static constexpr FieldSet kFields{Field::DensityGradient};
+  static constexpr bool kBranchesPerPair = true;  // walls and the body take no part
   double rho_i, m00 = 0.0, m01 = 0.0, m10 = 0.0, m11 = 0.0, gx = 0.0, gy = 0.0;
   RenormalisedDensityGradient(const Particles& P, std::uint32_t i, const SchemeParams&)
       : rho_i(P.rho[i]) {}
