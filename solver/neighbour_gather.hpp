@@ -24,13 +24,26 @@ struct alignas(16) PressureRecord {
   double volume, p_over_psi2;
 };
 
-// The packed records of one simulation's particles. A pass packs what it reads at its start (the
-// copies cost about 2 % of a pass), so a record is never stale whoever called the pass.
+// The packed records of one simulation's particles. A pass packs what it reads at its start, in
+// its own parallel region (a region of its own per pack cost more than the copies on a small
+// tank), so a record is never stale whoever called the pass.
 struct NeighbourRecords {
   std::vector<MotionRecord> motion;
   std::vector<PressureRecord> pressure;
-  void pack_motion(const Particles& P);
-  void pack_pressure(const Particles& P);
+  // Sizes the records for P: before the parallel region (a resize is not thread-safe).
+  void size_for(const Particles& P, bool with_pressure) {
+    motion.resize(P.size());
+    if (with_pressure) pressure.resize(P.size());
+  }
+  // Copies P into the sized records: inside a parallel region each thread its static share, and
+  // the loop's barrier holds the team until all are in; outside one, the calling thread all.
+  void fill(const Particles& P, bool with_pressure);
+  // Both, from outside a parallel region.
+  void pack(const Particles& P, bool with_pressure) {
+    size_for(P, with_pressure);
+#pragma omp parallel
+    fill(P, with_pressure);
+  }
 };
 
 // One set per calling thread, like the per-thread pair buffers: the OpenMP team of a pass reads
@@ -40,26 +53,21 @@ inline NeighbourRecords& neighbour_records() {
   return records;
 }
 
-inline void NeighbourRecords::pack_motion(const Particles& P) {
+inline void NeighbourRecords::fill(const Particles& P, bool with_pressure) {
   const auto n = static_cast<std::int64_t>(P.size());
-  motion.resize(P.size());
   MotionRecord* __restrict r = motion.data();
+  PressureRecord* __restrict q = pressure.data();
   const double* __restrict x = P.x.data();
   const double* __restrict y = P.y.data();
   const double* __restrict vx = P.vx.data();
   const double* __restrict vy = P.vy.data();
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) r[i] = {x[i], y[i], vx[i], vy[i]};
-}
-
-inline void NeighbourRecords::pack_pressure(const Particles& P) {
-  const auto n = static_cast<std::int64_t>(P.size());
-  pressure.resize(P.size());
-  PressureRecord* __restrict r = pressure.data();
   const double* __restrict v = P.volume.data();
-  const double* __restrict q = P.p_over_psi2.data();
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) r[i] = {v[i], q[i]};
+  const double* __restrict pq = P.p_over_psi2.data();
+#pragma omp for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    r[i] = {x[i], y[i], vx[i], vy[i]};
+    if (with_pressure) q[i] = {v[i], pq[i]};
+  }
 }
 
 // GCC 12's AVX-512 intrinsics start several results from _mm512_undefined_pd(), and once

@@ -121,50 +121,54 @@ void kernel_sum_pass(const Kernel& kernel, const NeighbourList& list, Particles&
   constexpr bool kInvR3 = (uses_inv_r3<Terms>::value || ...);
   constexpr bool kU = (uses_neighbour_velocity<Terms>::value || ...);
   NeighbourRecords& records = neighbour_records();
-  records.pack_motion(P);
+  records.size_for(P, false);
   const MotionRecord* rec = records.motion.data();
-#pragma omp parallel for schedule(static)
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::uint32_t>(ii);
-    const std::uint32_t* __restrict nb = list.begin(i);
-    const auto m = static_cast<std::size_t>(list.end(i) - nb);
-    PairBuffers& b = pair_buffers();
-    b.reserve(m);
-    double* __restrict brx = b.rx.data();
-    double* __restrict bry = b.ry.data();
-    double* __restrict br = b.r.data();
-    double* __restrict bw = b.w.data();
-    double* __restrict bi3 = b.inv_r3.data();
-    double* __restrict bin = b.inside.data();
-    double* __restrict bux = b.ux.data();
-    double* __restrict buy = b.uy.data();
-    const double xi = P.x[i], yi = P.y[i];
-    const Kernel kernel_local = kernel;  // a local copy cannot alias the buffers
-    // The gather (from packed records), then the arithmetic on contiguous buffers.
-    gather_motion<kU>(rec, nb, m, xi, yi, brx, bry, bux, buy);
-    for (std::size_t k = 0; k < m; ++k) {
-      const double rx = brx[k], ry = bry[k];
-      const double r = std::sqrt(rx * rx + ry * ry);
-      br[k] = r;
-      bw[k] = kernel_local.W(r);
-    }
-    if constexpr (kInvR3) {
+#pragma omp parallel
+  {
+    records.fill(P, false);
+#pragma omp for schedule(static)
+    for (std::int64_t ii = 0; ii < n; ++ii) {
+      const auto i = static_cast<std::uint32_t>(ii);
+      const std::uint32_t* __restrict nb = list.begin(i);
+      const auto m = static_cast<std::size_t>(list.end(i) - nb);
+      PairBuffers& b = pair_buffers();
+      b.reserve(m);
+      double* __restrict brx = b.rx.data();
+      double* __restrict bry = b.ry.data();
+      double* __restrict br = b.r.data();
+      double* __restrict bw = b.w.data();
+      double* __restrict bi3 = b.inv_r3.data();
+      double* __restrict bin = b.inside.data();
+      double* __restrict bux = b.ux.data();
+      double* __restrict buy = b.uy.data();
+      const double xi = P.x[i], yi = P.y[i];
+      const Kernel kernel_local = kernel;  // a local copy cannot alias the buffers
+      // The gather (from packed records), then the arithmetic on contiguous buffers.
+      gather_motion<kU>(rec, nb, m, xi, yi, brx, bry, bux, buy);
       for (std::size_t k = 0; k < m; ++k) {
-        const double r = br[k];
-        const bool inside = r > 0.0 && bw[k] > 0.0;
-        bi3[k] = inside ? 1.0 / (inside ? r * r * r : 1.0) : 0.0;
-        bin[k] = inside ? 1.0 : 0.0;
+        const double rx = brx[k], ry = bry[k];
+        const double r = std::sqrt(rx * rx + ry * ry);
+        br[k] = r;
+        bw[k] = kernel_local.W(r);
       }
+      if constexpr (kInvR3) {
+        for (std::size_t k = 0; k < m; ++k) {
+          const double r = br[k];
+          const bool inside = r > 0.0 && bw[k] > 0.0;
+          bi3[k] = inside ? 1.0 / (inside ? r * r * r : 1.0) : 0.0;
+          bin[k] = inside ? 1.0 : 0.0;
+        }
+      }
+      std::tuple<Terms...> terms{Terms(P, i, params)...};
+      const KernelPair self{i, i, 0.0, 0.0, 0.0, w0, 0.0, 0.0, P.vx[i], P.vy[i]};
+      std::apply([&](auto&... t) { (t.pair(P, self), ...); }, terms);
+      for (std::size_t k = 0; k < m; ++k) {
+        const KernelPair q{i, nb[k], brx[k], bry[k], br[k], bw[k], kInvR3 ? bi3[k] : 0.0,
+                           kInvR3 ? bin[k] : 0.0, kU ? bux[k] : 0.0, kU ? buy[k] : 0.0};
+        std::apply([&](auto&... t) { (t.pair(P, q), ...); }, terms);
+      }
+      std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
     }
-    std::tuple<Terms...> terms{Terms(P, i, params)...};
-    const KernelPair self{i, i, 0.0, 0.0, 0.0, w0, 0.0, 0.0, P.vx[i], P.vy[i]};
-    std::apply([&](auto&... t) { (t.pair(P, self), ...); }, terms);
-    for (std::size_t k = 0; k < m; ++k) {
-      const KernelPair q{i, nb[k], brx[k], bry[k], br[k], bw[k], kInvR3 ? bi3[k] : 0.0,
-                         kInvR3 ? bin[k] : 0.0, kU ? bux[k] : 0.0, kU ? buy[k] : 0.0};
-      std::apply([&](auto&... t) { (t.pair(P, q), ...); }, terms);
-    }
-    std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
   }
 }
 
@@ -182,10 +186,11 @@ template <bool Corrected, class Kernel, class Params, class... FT, class... WT, 
 struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT...>,
                     CorrectionTerm> {
   static constexpr bool kComputesL = Corrected && !std::is_void_v<CorrectionTerm>;
-  // Whether the loops of these terms (and the correction term's) read the packed records.
-  template <class... T>
-  static constexpr bool kRecords =
-      !(branches_per_pair<T>::value || ... || branches_per_pair<CorrectionTerm>::value);
+  static constexpr bool kVisitsWalls = sizeof...(WT) > 0 || kComputesL;
+  // Whether the pass reads the packed records: where no term it runs branches per neighbour.
+  static constexpr bool kUsesRecords =
+      !(branches_per_pair<FT>::value || ... || branches_per_pair<CorrectionTerm>::value) &&
+      !(kVisitsWalls && (branches_per_pair<WT>::value || ...));
   // What the pass's terms declare, and L_i wherever the gradient is corrected.
   static constexpr FieldSet kFields =
       fields_of<FT..., WT..., CorrectionTerm>() |
@@ -193,7 +198,7 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
 
   // The terms of particle i over the neighbours nb[0..m) (its list, or a part of it). Ps is
   // const Particles where nothing is stored (no CorrectionTerm). `records` holds P's packed
-  // records where kRecords<T...> (pack() below).
+  // records where kUsesRecords.
   template <class Ps, class... T>
   static inline void sum(const Kernel& kernel, const std::uint32_t* __restrict nb, std::size_t m,
                          Ps& P, std::uint32_t i, const Params& params, const NeighbourRecords& records,
@@ -210,7 +215,7 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
     double* __restrict bv = b.v.data();
     double* __restrict bp = b.pq.data();
     constexpr bool kW = (uses_kernel_value<T>::value || ...);
-    constexpr bool kR = kRecords<T...>;
+    constexpr bool kR = kUsesRecords;
     (void)bw;
     const double xi = P.x[i], yi = P.y[i];
     const Kernel kernel_local = kernel;  // a local copy cannot alias the buffers
@@ -277,40 +282,29 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
     }
   }
 
-  // Packs the records that sum() over the terms T... reads, once per pass, before its loop.
-  template <class... T>
-  static const NeighbourRecords& pack(const Particles& P) {
-    NeighbourRecords& records = neighbour_records();
-    if constexpr (kRecords<T...>) {
-      records.pack_motion(P);
-      records.pack_pressure(P);
-    }
-    return records;
-  }
-
   static void run(const Kernel& kernel, const NeighbourList& list, Particles& P,
                   const Params& params) {
-    constexpr bool kVisitsWalls = sizeof...(WT) > 0 || kComputesL;
-    if constexpr (kRecords<FT...> || (kVisitsWalls && kRecords<WT...>)) {
-      neighbour_records().pack_motion(P);
-      neighbour_records().pack_pressure(P);
-    }
-    const NeighbourRecords& records = neighbour_records();
+    NeighbourRecords& records = neighbour_records();
+    if constexpr (kUsesRecords) records.size_for(P, true);
     const auto n = static_cast<std::int64_t>(P.size());
-#pragma omp parallel for schedule(static)
-    for (std::int64_t ii = 0; ii < n; ++ii) {
-      const auto i = static_cast<std::uint32_t>(ii);
-      const std::uint32_t* nb = list.begin(i);
-      const auto m = static_cast<std::size_t>(list.end(i) - nb);
-      if (P.phase[i] == static_cast<std::uint8_t>(Phase::Fluid)) {
-        std::tuple<FT...> terms{FT(P, i, params)...};
-        sum(kernel, nb, m, P, i, params, records, terms);
-        std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
-      } else if constexpr (kVisitsWalls) {
-        // (A pass with nothing to compute for walls and the body does not visit them.)
-        std::tuple<WT...> terms{WT(P, i, params)...};
-        sum(kernel, nb, m, P, i, params, records, terms);
-        std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
+#pragma omp parallel
+    {
+      if constexpr (kUsesRecords) records.fill(P, true);
+#pragma omp for schedule(static)
+      for (std::int64_t ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<std::uint32_t>(ii);
+        const std::uint32_t* nb = list.begin(i);
+        const auto m = static_cast<std::size_t>(list.end(i) - nb);
+        if (P.phase[i] == static_cast<std::uint8_t>(Phase::Fluid)) {
+          std::tuple<FT...> terms{FT(P, i, params)...};
+          sum(kernel, nb, m, P, i, params, records, terms);
+          std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
+        } else if constexpr (kVisitsWalls) {
+          // (A pass with nothing to compute for walls and the body does not visit them.)
+          std::tuple<WT...> terms{WT(P, i, params)...};
+          sum(kernel, nb, m, P, i, params, records, terms);
+          std::apply([&](auto&... t) { (t.store(P, i), ...); }, terms);
+        }
       }
     }
   }

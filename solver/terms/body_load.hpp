@@ -63,7 +63,8 @@ BodyLoad body_load_pass(const Kernel& kernel, const NeighbourList& list, const P
   const std::vector<std::uint32_t> near = fluid_next_to_solid(list, P);
   double fx = 0.0, fy = 0.0, tz = 0.0;
   const auto n = static_cast<std::int64_t>(near.size());
-  const NeighbourRecords& records = Pass::template pack<SolidShare<MomentumTerm>>(P);
+  NeighbourRecords& records = neighbour_records();
+  if constexpr (Pass::kUsesRecords) records.pack(P, true);
 #pragma omp parallel for reduction(+ : fx, fy, tz) schedule(static)
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t i = near[k];

@@ -44,8 +44,7 @@ TEST(NeighbourGather, ReadsWhatDirectLoadsRead) {
   NeighbourList list;
   list.build(P, g, radius);
   NeighbourRecords rec;
-  rec.pack_motion(P);
-  rec.pack_pressure(P);
+  rec.pack(P, true);
   ASSERT_EQ(rec.motion.size(), P.size());
   ASSERT_EQ(rec.pressure.size(), P.size());
 
