@@ -69,9 +69,11 @@ inline double sound_speed_margin(const RunResult& r) {
 // so that a spacing too fine for the machine is refused before anything is built.
 double estimated_particles(const Scene& scene);
 // Memory per particle of a run, measured with the wedge case (maximum resident set of the 30 deg
-// case at dx = 10 and 5 mm, 31 621 and 121 560 particles: 40.3 and 98.3 MB, 0.66 kB per particle
-// between them: the particle fields, the neighbour lists of about 50 entries, the cell grid).
-inline constexpr double kBytesPerParticle = 700.0;
+// case at dx = 10 and 5 mm, 31 621 and 121 560 particles: 43.4 and 105.7 MB at 0c6efec, 0.69 kB
+// per particle between them: the particle fields, the neighbour lists of about 50 entries, the
+// cell grid, the pair loops' packed neighbour records of 48 B). Rounded up, so that the refusal
+// errs on the side of the machine.
+inline constexpr double kBytesPerParticle = 750.0;
 
 // The key of run reuse: options_hash (run_attributes.hpp) of the scene's resolved options, which
 // the run file records as resolved_options_hash.
