@@ -78,8 +78,7 @@ double state_bytes(const Simulation& sim) {
   const NeighbourRecords& r = neighbour_records();
   b += static_cast<double>(r.motion.size() * sizeof(MotionRecord) +
                            r.pressure.size() * sizeof(PressureRecord));
-  return b +
-         static_cast<double>(sim.neighbours().bytes() + sim.grid().bytes());
+  return b + static_cast<double>(sim.neighbours().bytes() + sim.grid().bytes());
 }
 
 void set_pair_counters(benchmark::State& state, const Simulation& sim, int threads) {

@@ -41,8 +41,8 @@ struct uses_inv_r3<T, std::void_t<decltype(T::kUsesInvR3)>> : std::bool_constant
 // A kernel-sum term that declares `static constexpr bool kUsesNeighbourVelocity = true` reads u_j
 // from the pair (uxj, uyj), which the pass gathers beside the positions (neighbour_gather.hpp):
 // the term loop then reads contiguous buffers and vectorises without gathers. In a pass without
-// such a term they are 0. The gradient passes always gather u_j, V_j and p_j / psi_j^2: every
-// gradient term reads V_j, and u_j comes with r_j from the same record.
+// such a term they are 0. The gradient passes hand every term u_j, V_j and p_j / psi_j^2: from
+// the records where the pass uses them (kUsesRecords below), from the arrays where it does not.
 template <class T, class = void>
 struct uses_neighbour_velocity : std::false_type {};
 template <class T>
@@ -276,7 +276,7 @@ struct GradientPass<Corrected, Kernel, Params, std::tuple<FT...>, std::tuple<WT.
         gy = l10 * wx + l11 * wy;
       }
       const auto u = neighbour(k);
-      const GradientPair q{i,  nb[k], rx, ry, binv[k], gx, gy, wx, wy, kW ? bw[k] : 0.0,
+      const GradientPair q{i, nb[k], rx, ry, binv[k], gx, gy, wx, wy, kW ? bw[k] : 0.0,
                            u[0], u[1], u[2], u[3]};
       std::apply([&](auto&... t) { (t.pair(P, q), ...); }, terms);
     }
