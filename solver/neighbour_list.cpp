@@ -2,7 +2,54 @@
 
 #include <algorithm>
 
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#endif
+
 namespace slamsph {
+
+namespace {
+
+// The candidates b <= j < e of particle i (a run of consecutive indices: one row of cells) that
+// lie within the radius, j != i. Both sweeps of the build go through here, so they keep the same
+// pairs. With Keep, the kept indices are appended at out + c in ascending order; the vector path
+// stores eight slots at a time, so out must have room for 8 past the last candidate. Returns c
+// plus the number kept.
+template <bool Keep>
+inline std::uint32_t scan_candidates(const double* __restrict x, const double* __restrict y,
+                                     std::uint32_t b, std::uint32_t e, std::uint32_t i, double xi,
+                                     double yi, double r2max, std::uint32_t* __restrict out,
+                                     std::uint32_t c) {
+  std::uint32_t j = b;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  // Eight candidates per block: their distances compared in one vector, the kept indices
+  // compressed in a register and stored as one vector (a scalar compaction loop, one store and
+  // one dependent add per candidate, was 7 % of a wedge run).
+  const __m512d vxi = _mm512_set1_pd(xi), vyi = _mm512_set1_pd(yi), vr2 = _mm512_set1_pd(r2max);
+  const __m256i lanes = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (; j + 8 <= e; j += 8) {
+    const __m512d rx = _mm512_sub_pd(vxi, _mm512_loadu_pd(x + j));
+    const __m512d ry = _mm512_sub_pd(vyi, _mm512_loadu_pd(y + j));
+    const __m512d r2 = _mm512_add_pd(_mm512_mul_pd(rx, rx), _mm512_mul_pd(ry, ry));
+    auto keep = static_cast<unsigned>(_mm512_cmp_pd_mask(r2, vr2, _CMP_LT_OQ));
+    if (i - j < 8u) keep &= ~(1u << (i - j));  // the particle itself
+    if constexpr (Keep) {
+      const __m256i idx = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(j)), lanes);
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + c),
+                          _mm256_maskz_compress_epi32(static_cast<__mmask8>(keep), idx));
+    }
+    c += static_cast<std::uint32_t>(__builtin_popcount(keep));
+  }
+#endif
+  for (; j < e; ++j) {
+    const double rx = xi - x[j], ry = yi - y[j];
+    if constexpr (Keep) out[c] = j;
+    c += (rx * rx + ry * ry < r2max && j != i) ? 1u : 0u;
+  }
+  return c;
+}
+
+}  // namespace
 
 void NeighbourList::build(const Particles& P, const CellGrid& grid, double radius) {
   radius_ = radius;
@@ -19,13 +66,10 @@ void NeighbourList::build(const Particles& P, const CellGrid& grid, double radiu
     const auto i = static_cast<std::uint32_t>(ii);
     IndexRange ranges[3];
     const int nr = grid.neighbour_ranges_of(i, ranges);
-    const double xi = x[i], yi = y[i];
     std::uint32_t c = 0;
     for (int k = 0; k < nr; ++k)
-      for (std::uint32_t j = ranges[k].begin; j < ranges[k].end; ++j) {
-        const double rx = xi - x[j], ry = yi - y[j];
-        c += (rx * rx + ry * ry < r2max && j != i) ? 1u : 0u;
-      }
+      c = scan_candidates<false>(x, y, ranges[k].begin, ranges[k].end, i, x[i], y[i], r2max,
+                                 nullptr, c);
     count_[i] = c;
   }
   offset_[0] = 0;
@@ -36,22 +80,17 @@ void NeighbourList::build(const Particles& P, const CellGrid& grid, double radiu
     const auto i = static_cast<std::uint32_t>(ii);
     IndexRange ranges[3];
     const int nr = grid.neighbour_ranges_of(i, ranges);
-    const double xi = x[i], yi = y[i];
-    // Branch-free compaction writes one slot past the last kept entry, so it goes through a
-    // per-thread buffer as long as the candidate set.
+    // The compaction writes past the last kept entry, so it goes through a per-thread buffer
+    // as long as the candidate set and a vector block.
     std::size_t candidates = 0;
     for (int k = 0; k < nr; ++k) candidates += ranges[k].end - ranges[k].begin;
     thread_local std::vector<std::uint32_t> buffer;
-    if (buffer.size() < candidates + 1) buffer.resize(2 * candidates + 1);
-    std::uint32_t* out = buffer.data();
+    if (buffer.size() < candidates + 8) buffer.resize(2 * candidates + 8);
     std::uint32_t c = 0;
     for (int k = 0; k < nr; ++k)
-      for (std::uint32_t j = ranges[k].begin; j < ranges[k].end; ++j) {
-        const double rx = xi - x[j], ry = yi - y[j];
-        out[c] = j;
-        c += (rx * rx + ry * ry < r2max && j != i) ? 1u : 0u;
-      }
-    std::copy(out, out + c, index_.data() + offset_[i]);
+      c = scan_candidates<true>(x, y, ranges[k].begin, ranges[k].end, i, x[i], y[i], r2max,
+                                buffer.data(), c);
+    std::copy(buffer.data(), buffer.data() + c, index_.data() + offset_[i]);
   }
 }
 

@@ -102,6 +102,9 @@ TEST(NeighbourList, HoldsExactlyThePairsWithinItsRadius) {
     EXPECT_EQ(from_list.size(), static_cast<std::size_t>(list.end(i) - list.begin(i)));
     const auto brute = brute_force_neighbours(P, i, radius);
     EXPECT_EQ(from_list, std::set<std::uint32_t>(brute.begin(), brute.end())) << "particle " << i;
+    // In ascending (cell) order, as the sums of the passes run: the rows of cells come in
+    // index order, and so do the candidates within a row.
+    EXPECT_TRUE(std::is_sorted(list.begin(i), list.end(i))) << "particle " << i;
     total += brute.size();
   }
   EXPECT_EQ(list.pairs(), total);
