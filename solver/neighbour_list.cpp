@@ -12,9 +12,9 @@ namespace {
 
 // The candidates b <= j < e of particle i (a run of consecutive indices: one row of cells) that
 // lie within the radius, j != i. Both sweeps of the build go through here, so they keep the same
-// pairs. With Keep, the kept indices are appended at out + c in ascending order; the vector path
-// stores eight slots at a time, so out must have room for 8 past the last candidate. Returns c
-// plus the number kept.
+// pairs. With Keep, the kept indices are appended at out + c in ascending order; the slots past
+// them may be overwritten (the vector path stores eight per block of eight candidates, so out
+// needs as many slots as the particle has candidates). Returns c plus the number kept.
 template <bool Keep>
 inline std::uint32_t scan_candidates(const double* __restrict x, const double* __restrict y,
                                      std::uint32_t b, std::uint32_t e, std::uint32_t i, double xi,
@@ -81,11 +81,11 @@ void NeighbourList::build(const Particles& P, const CellGrid& grid, double radiu
     IndexRange ranges[3];
     const int nr = grid.neighbour_ranges_of(i, ranges);
     // The compaction writes past the last kept entry, so it goes through a per-thread buffer
-    // as long as the candidate set and a vector block.
+    // as long as the candidate set.
     std::size_t candidates = 0;
     for (int k = 0; k < nr; ++k) candidates += ranges[k].end - ranges[k].begin;
     thread_local std::vector<std::uint32_t> buffer;
-    if (buffer.size() < candidates + 8) buffer.resize(2 * candidates + 8);
+    if (buffer.size() < candidates + 1) buffer.resize(2 * candidates + 1);
     std::uint32_t c = 0;
     for (int k = 0; k < nr; ++k)
       c = scan_candidates<true>(x, y, ranges[k].begin, ranges[k].end, i, x[i], y[i], r2max,
