@@ -1,10 +1,12 @@
 #include "solver/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <utility>
 
+#include "solver/ordered_sum.hpp"
 #include "solver/tank_geometry.hpp"
 
 namespace slamsph {
@@ -295,29 +297,35 @@ void Simulation::correct(double dt) {
 
 Diagnostics Simulation::diagnostics() const {
   Diagnostics d;
-  double ke = 0.0, mass = 0.0, dev = 0.0, umax = 0.0;
+  double dev = 0.0, umax = 0.0;
   std::size_t surface = 0;
   int bad = 0;
   const auto n = static_cast<std::int64_t>(P_.size());
   const double rho0 = scene_.fluid.rho0;
   const bool has_fs = !P_.free_surface.empty();
-#pragma omp parallel for reduction(+ : ke, mass, surface, bad) reduction(max : dev, umax) \
-    schedule(static)
+  auto finite = [&](std::int64_t i) {
+    return std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]) && std::isfinite(P_.vx[i]) &&
+           std::isfinite(P_.vy[i]) && std::isfinite(P_.rho[i]);
+  };
+#pragma omp parallel for reduction(+ : surface, bad) reduction(max : dev, umax) schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
-    if (!(std::isfinite(P_.x[i]) && std::isfinite(P_.y[i]) && std::isfinite(P_.vx[i]) &&
-          std::isfinite(P_.vy[i]) && std::isfinite(P_.rho[i]))) {
+    if (!finite(i)) {
       ++bad;
       continue;
     }
     dev = std::max(dev, std::abs(P_.rho[i] / rho0 - 1.0));
     if (P_.phase[i] != kFluid) continue;
-    const double m = P_.rho[i] * P_.volume[i];
-    const double u2 = P_.vx[i] * P_.vx[i] + P_.vy[i] * P_.vy[i];
-    ke += 0.5 * m * u2;
-    mass += m;
-    umax = std::max(umax, std::sqrt(u2));
+    umax = std::max(umax, std::sqrt(P_.vx[i] * P_.vx[i] + P_.vy[i] * P_.vy[i]));
     if (has_fs) surface += P_.free_surface[i];
   }
+  // The energy and the mass in fixed blocks (solver/ordered_sum.hpp): the same at any thread count.
+  const auto sums = ordered_sum<2>(n, [&](std::int64_t i, std::array<double, 2>& acc) {
+    if (!finite(i) || P_.phase[i] != kFluid) return;
+    const double m = P_.rho[i] * P_.volume[i];
+    acc[0] += 0.5 * m * (P_.vx[i] * P_.vx[i] + P_.vy[i] * P_.vy[i]);
+    acc[1] += m;
+  });
+  const double ke = sums[0], mass = sums[1];
   d.kinetic_energy = ke;
   d.fluid_mass = mass;
   d.max_density_deviation = dev;

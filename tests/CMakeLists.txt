@@ -72,6 +72,13 @@ add_test(NAME cli.restart
                  ${CMAKE_SOURCE_DIR}/verification/cases/free_fall/wedge_free_fall.toml)
 set_tests_properties(cli.restart PROPERTIES LABELS "unit;cli" TIMEOUT 300)
 
+# The same results at any thread count: a tank and a free-falling wedge on 1, 2 and 3 threads
+# write the same series and snapshots, bit for bit.
+add_test(NAME cli.thread_count
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/thread_count.sh $<TARGET_FILE:slamsph> ${SLAMSPH_TANK}
+                 ${CMAKE_SOURCE_DIR}/verification/cases/free_fall/wedge_free_fall.toml)
+set_tests_properties(cli.thread_count PROPERTIES LABELS "unit;cli" TIMEOUT 300)
+
 # Output that cannot be written (issue 17): a directory that cannot be made or written (root
 # included), one removed mid-run, a full disk at several file-size limits; one line, exit 2, and no
 # file that claims more than it holds (tests/cli/unwritable_output.sh; a few seconds of CPU).

@@ -5,11 +5,13 @@
 // opposite of m_i a_i^s, m_i = rho_i / psi_i, so that the exchange balances by construction:
 //   F = -sum_i m_i a_i^s,   T = -sum_i m_i [ (r_i - c) x a_i^s + sum_{j solid} (r_j - r_i) x a_ij ]
 // about a point c, each pair's moment taken at the solid particle it acts on.
+#include <array>
 #include <cstdint>
 #include <tuple>
 #include <vector>
 
 #include "solver/neighbour_list.hpp"
+#include "solver/ordered_sum.hpp"
 #include "solver/pair_loops.hpp"
 #include "solver/particles.hpp"
 #include "solver/terms/scheme_params.hpp"
@@ -61,13 +63,13 @@ BodyLoad body_load_pass(const Kernel& kernel, const NeighbourList& list, const P
                         const Params& params, double ref_x, double ref_y) {
   constexpr auto solid = static_cast<std::uint8_t>(Phase::Solid);
   const std::vector<std::uint32_t> near = fluid_next_to_solid(list, P);
-  double fx = 0.0, fy = 0.0, tz = 0.0;
   const auto n = static_cast<std::int64_t>(near.size());
   NeighbourRecords& records = neighbour_records();
   if constexpr (Pass::kUsesRecords) records.pack(P, true);
-#pragma omp parallel for reduction(+ : fx, fy, tz) schedule(static)
-  for (std::int64_t k = 0; k < n; ++k) {
-    const std::uint32_t i = near[k];
+  // Summed in fixed blocks (solver/ordered_sum.hpp): the load, and a free body's path with it, are
+  // the same at any thread count.
+  const auto load = ordered_sum<3>(n, [&](std::int64_t k, std::array<double, 3>& acc) {
+    const std::uint32_t i = near[static_cast<std::size_t>(k)];
     thread_local std::vector<std::uint32_t> solids;
     solids.clear();
     for (const std::uint32_t* it = list.begin(i); it != list.end(i); ++it)
@@ -79,11 +81,11 @@ BodyLoad body_load_pass(const Kernel& kernel, const NeighbourList& list, const P
     const double ax = s.momentum.rate(P, i, s.momentum.px, s.momentum.vx);
     const double ay = s.momentum.rate(P, i, s.momentum.py, s.momentum.vy);
     const double moment = s.momentum.rate(P, i, s.moment_p, s.moment_v);
-    fx -= m * ax;
-    fy -= m * ay;
-    tz -= m * ((P.x[i] - ref_x) * ay - (P.y[i] - ref_y) * ax + moment);
-  }
-  return BodyLoad{fx, fy, tz};
+    acc[0] -= m * ax;
+    acc[1] -= m * ay;
+    acc[2] -= m * ((P.x[i] - ref_x) * ay - (P.y[i] - ref_y) * ax + moment);
+  });
+  return BodyLoad{load[0], load[1], load[2]};
 }
 
 }  // namespace slamsph

@@ -1,15 +1,12 @@
 #!/usr/bin/env bash
 # Checkpoints and restart (issue 17): a run stopped after a checkpoint, by SIGTERM or by kill -9,
 # and continued with --restart ends with the series and the particle snapshots of the run that was
-# never stopped, to the last bit (same thread count), for a still tank and a free-falling wedge.
+# never stopped, to the last bit, for a still tank and a free-falling wedge (after kill -9 the
+# restart goes on on 1 thread where the run had 2: tests/cli/thread_count.sh).
 # A file that cannot be continued is refused with one line, exit 2, and left as it was.
 # Usage: restart.sh SLAMSPH TANK_CASE WEDGE_CASE
-set -uo pipefail
 slamsph=$1 tank_case=$2 wedge_case=$3
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-export OMP_WAIT_POLICY=PASSIVE
+source "$(dirname "$0")/small_scenes.sh"
 
 # A run still writing its file holds HDF5's lock: reading it alongside needs the lock off.
 attr() { HDF5_USE_FILE_LOCKING=FALSE h5dump -a "$2" "$1" 2>/dev/null | sed -n 's/^ *(0): //p' | tr -d '"'; }
@@ -36,25 +33,8 @@ wait_for_row_beyond_checkpoint() {
   done
   fail "no row beyond the checkpoint in $1"
 }
-# scripts/compare_series.sh also fails on datasets of different lengths (a restart that wrote
-# more or fewer rows), which h5diff alone lets pass.
-compare_group="$(cd "$(dirname "$0")/../.." && pwd)/scripts/compare_series.sh"
-same_group() {
-  local out
-  out=$(bash "$compare_group" "$1" "$2" "$3" 2>&1) ||
-    fail "$4: $3 differs from the uninterrupted run: $(tail -3 <<<"$out")"
-}
-same() {  # the reference and the restarted file: every series column and every snapshot
-  same_group "$1" "$2" /series "$3"
-  same_group "$1" "$2" /snapshots "$3"
-}
+same() { same_files "$1" "$2" "$3" "the uninterrupted run"; }
 
-# Small enough for a few seconds a run: the tank 1.2 m wide at dx = 4 cm, the wedge at 3 cm.
-tank=("$tank_case" --set geometry.dx=0.04 --set geometry.tank_width=1.2 --set geometry.tank_height=1.0
-  --set geometry.water_depth=0.6 --set probes=[] --set run.end_time=0.2
-  --set output.snapshot_interval=0.05 --set output.series_every=3)
-wedge=("$wedge_case" --set geometry.dx=0.03 --set geometry.tank_width=1.6 --set geometry.tank_height=0.9
-  --set run.end_time=0.1 --set output.snapshot_interval=0.01 --set output.series_every=2)
 checkpoints=(--set output.checkpoint_interval=0.02 --set output.flush_seconds=0)
 
 # One scene: the reference, then a stop by each signal after a checkpoint and the restart.
@@ -84,7 +64,10 @@ check_scene() {
     # SIGTERM's checkpoint is where it stopped, before the stop's own last row.
     if [ "$sig" = KILL ]; then [ "$before" -gt "$kept" ]; else [ "$before" -ge "$kept" ]; fi ||
       fail "$label SIG$sig: $before rows, the checkpoint holds $kept"
-    "$slamsph" run --restart "$f" --quiet >"$out.restart.log" 2>&1 ||
+    # The run went on 2 threads; after kill -9 it goes on on 1 (results do not depend on it).
+    local threads=()
+    [ "$sig" = KILL ] && threads=(--threads 1)
+    "$slamsph" run --restart "$f" "${threads[@]}" --quiet >"$out.restart.log" 2>&1 ||
       { cat "$out.restart.log"; fail "$label SIG$sig: the restart failed"; }
     [ "$(attr "$f" status)" = completed ] || fail "$label SIG$sig: status $(attr "$f" status)"
     [ "$(attr "$f" restart_times_s)" = "$at" ] ||
